@@ -1,0 +1,71 @@
+# Two commands for students and instructors (see README "Quick start"):
+#   make lab    set up .venv from environment.txt and open JupyterLab on the course
+#   make test   set up .venv (plus the test oracles) and run every test
+# Everything is installed into ./.venv; nothing is installed globally.
+
+PYTHON ?= python3
+VENV   ?= .venv
+BIN    := $(VENV)/bin
+export MPLBACKEND ?= Agg
+export PIP_DISABLE_PIP_VERSION_CHECK = 1
+
+.PHONY: help setup setup-test lab test test-lib test-notebooks test-browser lint format bench release grade clean
+
+help:
+	@echo "make lab    - set up $(VENV) and open JupyterLab on the course"
+	@echo "make test   - set up $(VENV) and run all tests (library, notebooks, browser)"
+	@echo "make bench  - print the speed benchmarks (ratios against scipy)"
+	@echo "make lint   - ruff check + ruff format --check"
+
+$(BIN)/python:
+	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 10) else "Python 3.10 or newer is needed, found " + sys.version.split()[0])'
+	@echo ">>> creating the virtual environment $(VENV) with $$($(PYTHON) --version)"
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+
+$(VENV)/.setup-done: $(BIN)/python environment.txt pyproject.toml
+	@echo ">>> installing the course requirements from environment.txt (first time: 1-3 minutes)"
+	$(BIN)/python -m pip install --quiet -r environment.txt
+	@touch $@
+
+$(VENV)/.setup-test-done: $(VENV)/.setup-done
+	@echo ">>> installing the test oracles (scipy, hypothesis, playwright, ruff)"
+	$(BIN)/python -m pip install --quiet -e ".[test]"
+	@touch $@
+
+setup: $(VENV)/.setup-done
+setup-test: $(VENV)/.setup-test-done
+
+lab: setup
+	@echo ">>> opening JupyterLab on notebooks/00_start_here.ipynb (stop it with Ctrl-C)"
+	MPLBACKEND= $(BIN)/jupyter lab notebooks/00_start_here.ipynb
+
+test: setup-test
+	@echo ">>> lint (ruff)"
+	$(BIN)/ruff check course_lib tests benchmarks
+	@echo ">>> library tests, notebook validation (nbval) and the browser test"
+	$(BIN)/python -m pytest tests notebooks --nbval-lax --nbval-current-env -p no:cacheprovider
+
+test-lib: setup-test
+	$(BIN)/python -m pytest tests --ignore=tests/browser
+
+test-notebooks: setup-test
+	$(BIN)/python -m pytest notebooks --nbval-lax --nbval-current-env
+
+test-browser: setup-test
+	$(BIN)/python -m pytest tests/browser -s
+
+lint: setup-test
+	$(BIN)/ruff check course_lib tests benchmarks
+	$(BIN)/ruff format --check course_lib tests benchmarks
+
+format: setup-test
+	$(BIN)/ruff format course_lib tests benchmarks
+	$(BIN)/ruff check --fix course_lib tests benchmarks
+
+bench: setup-test
+	$(BIN)/python benchmarks/bench_core.py
+	$(BIN)/python benchmarks/bench_explorers.py
+
+clean:
+	rm -rf $(VENV) test-artifacts .pytest_cache

@@ -1,0 +1,370 @@
+r"""Successive rotations and Euler angles: 12 sequences, body-fixed or space-fixed.
+
+Lecture topics: *successive rotations* (T13), *three angles: the 12 + 12 sequences* (T14),
+*roll-pitch-yaw* (T15), *body-fixed X-Y-Z* and its inverse (T16, T17), *Z-X-Z* (T18),
+*Z-Y-Z* (T20), *space-fixed rotations* (T21) and their relation to body-fixed ones (T22).
+
+Conventions
+-----------
+A ``sequence`` names the three axes in the order the rotations are *performed*, e.g. ``"XYZ"``
+(dashes are allowed: ``"X-Y-Z"``). Two consecutive axes may not be equal, which leaves twelve
+sequences: six with three distinct axes (Tait-Bryan: XYZ, XZY, YZX, YXZ, ZXY, ZYX) and six
+whose first and last axes coincide (classical Euler: XYX, XZX, YXY, YZY, ZXZ, ZYZ).
+
+``frame="body"`` (the default): each rotation is about an axis of the **moving** frame, the
+one produced by the rotations before it. Successive rotations about moved axes
+*post-multiply*, so
+
+.. math:: {}^A_B[R] = R_a(\theta_1)\,R_b(\theta_2)\,R_c(\theta_3).
+
+``frame="space"``: each rotation is about an axis of the **fixed** frame {A}. They
+*pre-multiply*, so
+
+.. math:: {}^A_B[R] = R_c(\theta_3)\,R_b(\theta_2)\,R_a(\theta_1).
+
+Hence space-fixed (a-b-c) at :math:`(\theta_1,\theta_2,\theta_3)` equals body-fixed (c-b-a) at
+:math:`(\theta_3,\theta_2,\theta_1)`: the lecture's "space X-Y-Z equals Z-Y-X" with the missing
+qualifiers (erratum E7).
+
+Inverse (matrix to angles)
+--------------------------
+Every orientation has two sets of angles. :func:`euler_from_matrix` returns the lecture's "+"
+root: the middle angle :math:`\theta_2 \in [-\pi/2, \pi/2]` for three distinct axes (for X-Y-Z,
+:math:`\theta_2 = \operatorname{atan2}(r_{13}, +\sqrt{r_{11}^2 + r_{12}^2})`) and
+:math:`\theta_2\in[0,\pi]` for two distinct axes (for Z-Y-Z,
+:math:`\theta_2 = \operatorname{atan2}(+\sqrt{r_{31}^2+r_{32}^2}, r_{33})`). With ``both=True`` the
+other root follows: :math:`(\theta_1+\pi,\ \pi-\theta_2,\ \theta_3+\pi)` for three distinct axes,
+:math:`(\theta_1+\pi,\ -\theta_2,\ \theta_3+\pi)` for two (wrapped to :math:`(-\pi, \pi]`).
+
+When :math:`\cos\theta_2 = 0` (three distinct axes) or :math:`\sin\theta_2 = 0` (two) the first
+and last rotation axes line up (gimbal lock) and only :math:`\theta_1 \pm \theta_3` is
+determined. The library then follows the lecture: :math:`\theta_3 = 0` for the X-Y-Z type and
+:math:`\theta_1 = 0` for the Z-Y-Z type (for ``frame="space"`` the same angle of the sequence as
+written), and warns with :class:`GimbalLockWarning`.
+
+Accuracy: the middle angle comes from an ``atan2`` of a sine and a cosine that are both
+accurate; the first angle from the last column; and the **last angle from the residual
+rotation** :math:`R_b(\theta_2)^T R_a(\theta_1)^T R`. An error in :math:`\theta_1` near gimbal
+lock is then compensated by :math:`\theta_3`, so the angles always rebuild R to rounding error,
+also :math:`10^{-12}` away from the singularity. A configuration is treated as singular only
+within :data:`GIMBAL_LOCK_TOL` (a few ulps). The slide's formulas, which divide by
+:math:`\cos\theta_2`, are available as :func:`euler_from_matrix_lecture` for comparison.
+"""
+
+import math
+import warnings
+
+import numpy as np
+
+from . import _entries as en
+from ._validate import ORTHONORMALITY_TOL, as_float_array, check_frame, check_sequence
+
+__all__ = [
+    "SEQUENCES",
+    "GIMBAL_LOCK_TOL",
+    "GimbalLockWarning",
+    "matrix_from_euler",
+    "euler_from_matrix",
+    "is_gimbal_lock",
+    "euler_from_matrix_lecture",
+]
+
+#: The 12 valid sequences: Tait-Bryan first, then classical Euler.
+SEQUENCES = (
+    "XYZ", "XZY", "YZX", "YXZ", "ZXY", "ZYX",
+    "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
+)  # fmt: skip
+
+#: Gimbal lock is declared when |cos(theta2)| (Tait-Bryan) or |sin(theta2)| (classical) is at
+#: most this: a few units in the last place of 1.0.
+GIMBAL_LOCK_TOL = 8 * np.finfo(float).eps
+
+_PI = math.pi
+_TWO_PI = 2.0 * math.pi
+
+
+class GimbalLockWarning(UserWarning):
+    """The middle Euler angle is at a singularity; only theta1 +/- theta3 is determined.
+
+    Filter it like any warning::
+
+        import warnings, course_lib
+        warnings.simplefilter("ignore", course_lib.GimbalLockWarning)
+    """
+
+
+def _entries_of_angles(angles):
+    """Validate angles (..., 3) and return (t1, t2, t3, ops, batch_shape)."""
+    if type(angles) in (list, tuple) and len(angles) == 3:
+        try:
+            t = [float(a) for a in angles]
+        except (TypeError, ValueError):
+            t = None
+        if t is not None and all(map(math.isfinite, t)):
+            return t[0], t[1], t[2], en.SCALAR, None
+    a = as_float_array(angles, "angles", (3,))
+    if a.shape == (3,):
+        t = a.tolist()
+        return t[0], t[1], t[2], en.SCALAR, None
+    return a[..., 0], a[..., 1], a[..., 2], en.ARRAY, a.shape[:-1]
+
+
+def _body_sequence(sequence, frame):
+    """Axis indices of the equivalent body-fixed sequence, and whether angles are reversed."""
+    seq = check_sequence(sequence)
+    if check_frame(frame) == "space":
+        return seq[::-1], True
+    return seq, False
+
+
+def matrix_from_euler(angles, sequence="XYZ", frame="body"):
+    r"""Rotation matrix from three Euler angles.
+
+    Lecture topics: successive rotations (T13), Euler angles (T14-T21).
+
+    .. math::
+       \text{body: } R = R_a(\theta_1)R_b(\theta_2)R_c(\theta_3), \qquad
+       \text{space: } R = R_c(\theta_3)R_b(\theta_2)R_a(\theta_1)
+
+    For example body X-Y-Z gives the lecture's matrix
+    :math:`r_{13} = s_2,\ r_{23} = -s_1c_2,\ r_{33} = c_1c_2,\ r_{12} = -c_2s_3,\ r_{11}=c_2c_3`.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        :math:`(\theta_1, \theta_2, \theta_3)` in radians, in the order of ``sequence``.
+    sequence : str
+        One of :data:`SEQUENCES`, e.g. ``"XYZ"`` or ``"Z-Y-Z"``.
+    frame : {"body", "space"}
+        Rotations about the moving axes (post-multiply) or about the fixed axes of {A}
+        (pre-multiply).
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+
+    Examples
+    --------
+    Body X-Y-Z (60, 45, -75) degrees, the lecture's numerical example:
+
+    >>> matrix_from_euler(np.radians([60, 45, -75]), "XYZ").round(4)
+    array([[ 0.183 ,  0.683 ,  0.7071],
+           [-0.3245,  0.7209, -0.6124],
+           [-0.928 , -0.1174,  0.3536]])
+    """
+    t1, t2, t3, ops, batch = _entries_of_angles(angles)
+    (a, b, c), reverse = _body_sequence(sequence, frame)
+    if reverse:
+        t1, t3 = t3, t1
+    one, zero = (1.0, 0.0) if batch is None else (np.ones(batch), np.zeros(batch))
+    E = en.simple(c, ops.cos(t3), ops.sin(t3), one, zero)
+    E = en.premultiply(b, ops.cos(t2), ops.sin(t2), E)
+    E = en.premultiply(a, ops.cos(t1), ops.sin(t1), E)
+    return en.assemble(E, batch)
+
+
+def _wrap(t, ops):
+    """Map angles in [-2pi, 2pi] to (-pi, pi]."""
+    t = ops.where(t > _PI, t - _TWO_PI, t)
+    return ops.where(t <= -_PI, t + _TWO_PI, t)
+
+
+def _middle(E, seq, ops, second):
+    """Middle angle theta2 of the body-fixed sequence seq = (i, j, l)."""
+    i, j, l = seq
+    k = 3 - i - j
+    if i == l:  # classical: R[i, i] = cos(t2), |sin(t2)| from the rest of row i
+        t2 = ops.atan2(ops.hypot(E[i][j], E[i][k]), E[i][i])
+        return _wrap(-t2, ops) if second else t2
+    # Tait-Bryan: R[i, k] = sigma sin(t2), |cos(t2)| from the rest of row i
+    sigma = en.simple(j, 0.0, 1.0)[i][k]  # R_j(pi/2)[i, k] = +-1
+    t2 = ops.atan2(sigma * E[i][k], ops.hypot(E[i][i], E[i][j]))
+    return _wrap(_PI - t2, ops) if second else t2
+
+
+def _first(E, seq, ops, second):
+    """First angle theta1 from the last column, given which root is wanted.
+
+    R e_l = R_i(t1) w with w = R_j(t2) e_l. Perpendicular to axis i, w points along the third
+    axis k with the sign ``sw`` of cos(t2) (Tait-Bryan) or of +-sin(t2) (classical).
+    Returns (t1, |v_perp|), the latter for the gimbal-lock test.
+    """
+    i, j, l = seq
+    k = 3 - i - j
+    n1, n2 = en.PLANE[i]
+    if i == l:
+        sw = en.simple(j, 0.0, 1.0)[k][i]  # R_j(pi/2)[k, i] = +-1
+    else:
+        sw = 1.0
+    if second:
+        sw = -sw
+    v1, v2 = E[n1][l], E[n2][l]
+    if k == n1:
+        t1 = ops.atan2(sw * v2, sw * v1)
+    else:
+        t1 = ops.atan2(-sw * v1, sw * v2)
+    return t1, ops.hypot(v1, v2)
+
+
+def _decompose(E, seq, ops, second, zero_first):
+    """Angles (t1, t2, t3) of the body-fixed sequence seq, and the gimbal-lock mask."""
+    i, j, l = seq
+    t2 = _middle(E, seq, ops, second)
+    t1, vperp = _first(E, seq, ops, second)
+    lock = vperp <= GIMBAL_LOCK_TOL
+    c2, s2 = ops.cos(t2), ops.sin(t2)
+    if ops.any(lock):
+        if zero_first:
+            t1 = ops.where(lock, 0.0, t1)
+        else:
+            # t3 = 0: R R_j(t2)^T = R_i(t1), read t1 from the plane of axis i.
+            y, x = en.angle_about(i, en.postmultiply_transpose(j, c2, s2, E))
+            t1 = ops.where(lock, ops.atan2(y, x), t1)
+    # t3 from the residual rotation R_j(t2)^T R_i(t1)^T R = R_l(t3).
+    c1, s1 = ops.cos(t1), ops.sin(t1)
+    M = en.premultiply_transpose(j, c2, s2, en.premultiply_transpose(i, c1, s1, E))
+    y, x = en.angle_about(l, M)
+    t3 = ops.atan2(y, x)
+    if ops.any(lock) and not zero_first:
+        t3 = ops.where(lock, 0.0, t3)
+    return _wrap(t1, ops), t2, _wrap(t3, ops), lock
+
+
+def euler_from_matrix(R, sequence="XYZ", frame="body", both=False):
+    r"""Euler angles of a rotation matrix, exact to rounding error everywhere.
+
+    Lecture topics: inverse of X-Y-Z (T17), of Z-X-Z (T18) and of Z-Y-Z (T20), generalised to
+    all 12 sequences and both frames. See the module docstring for the algorithm.
+
+    For body X-Y-Z (regular case, :math:`r_{13} \ne \pm 1`):
+
+    .. math:: \theta_2 = \operatorname{atan2}\!\left(r_{13}, \pm\sqrt{r_{11}^2+r_{12}^2}\right),
+       \quad \theta_1 = \operatorname{atan2}\!\left(\frac{-r_{23}}{c_2}, \frac{r_{33}}{c_2}\right),
+       \quad \theta_3 = \operatorname{atan2}\!\left(\frac{-r_{12}}{c_2}, \frac{r_{11}}{c_2}\right)
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices (validated).
+    sequence : str
+        One of :data:`SEQUENCES`.
+    frame : {"body", "space"}
+    both : bool
+        If True, return both solutions: shape (..., 2, 3), the "+" root first.
+
+    Returns
+    -------
+    angles : ndarray, shape (..., 3) or (..., 2, 3)
+        Radians in :math:`(-\pi, \pi]`; the first root has :math:`\theta_2\in[-\pi/2,\pi/2]`
+        (three distinct axes) or :math:`[0, \pi]` (two distinct axes).
+
+    Warns
+    -----
+    GimbalLockWarning
+        At a singular configuration; the lecture's convention is returned (X-Y-Z type:
+        :math:`\theta_3 = 0`; Z-Y-Z type: :math:`\theta_1 = 0`).
+
+    Examples
+    --------
+    >>> R = matrix_from_euler(np.radians([60, 45, -75]), "XYZ")
+    >>> np.degrees(euler_from_matrix(R, "XYZ", both=True)).round(4) + 0.0
+    array([[  60.,   45.,  -75.],
+           [-120.,  135.,  105.]])
+    """
+    (i, j, l), reverse = _body_sequence(sequence, frame)
+    E, ops, batch = en.rotation_entries(R, "R")
+    zero_first = (i == l) != reverse
+    roots = []
+    locked = False
+    for second in (False, True) if both else (False,):
+        t1, t2, t3, lock = _decompose(E, (i, j, l), ops, second, zero_first)
+        locked = locked or bool(ops.any(lock))
+        roots.append((t3, t2, t1) if reverse else (t1, t2, t3))
+    if locked:
+        name = "-".join(sequence.replace("-", ""))
+        zero = "theta1 = 0" if i == l else "theta3 = 0"
+        warnings.warn(
+            f"gimbal lock: the middle angle of the {frame}-fixed {name} sequence is at a "
+            f"singularity, so only theta1 +/- theta3 is determined; returning the lecture's "
+            f"convention {zero}",
+            GimbalLockWarning,
+            stacklevel=2,
+        )
+    if batch is None:
+        out = np.array(roots, dtype=float)
+        return out if both else out[0]
+    out = np.empty(tuple(batch) + (len(roots), 3))
+    for r, angles in enumerate(roots):
+        for a, t in enumerate(angles):
+            out[..., r, a] = t
+    return out if both else out[..., 0, :]
+
+
+def is_gimbal_lock(R, sequence="XYZ", frame="body", tol=GIMBAL_LOCK_TOL):
+    r"""True where R is at gimbal lock for the given sequence and frame.
+
+    That is, where :math:`|\cos\theta_2| \le` ``tol`` (three distinct axes) or
+    :math:`|\sin\theta_2| \le` ``tol`` (two distinct axes).
+
+    Examples
+    --------
+    >>> is_gimbal_lock(matrix_from_euler([0.3, np.pi / 2, 0.2], "XYZ"), "XYZ")
+    True
+    """
+    seq, _ = _body_sequence(sequence, frame)
+    E, ops, batch = en.rotation_entries(R, "R")
+    _, vperp = _first(E, seq, ops, False)
+    lock = vperp <= tol
+    return bool(lock) if batch is None else np.asarray(lock)
+
+
+def euler_from_matrix_lecture(R, sequence="XYZ", tol=1e-12):
+    r"""The slide's inverse formulas for body X-Y-Z, Z-Y-Z and Z-X-Z, for comparison only.
+
+    Lecture topics: T17 (X-Y-Z), T18 (Z-X-Z), T20 (Z-Y-Z). The regular branch divides by
+    :math:`\cos\theta_2` or :math:`\sin\theta_2`; the singular branch is taken when
+    :math:`|1 - |r_{13}|| <` ``tol`` (X-Y-Z) or :math:`|1 - |r_{33}|| <` ``tol``. Near the
+    singularity both lose digits, which is why :func:`euler_from_matrix` does not use them.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        The "+" root only.
+    """
+    R = as_float_array(R, "R", (3, 3))
+    r = lambda i, j: R[..., i - 1, j - 1]  # noqa: E731  (1-based, as on the slide)
+    s = sequence.replace("-", "")
+    with np.errstate(invalid="ignore", divide="ignore"):
+        if s == "XYZ":
+            t2 = np.arctan2(r(1, 3), np.sqrt(r(1, 1) ** 2 + r(1, 2) ** 2))
+            c2 = np.cos(t2)
+            t1 = np.arctan2(-r(2, 3) / c2, r(3, 3) / c2)
+            t3 = np.arctan2(-r(1, 2) / c2, r(1, 1) / c2)
+            up, down = np.abs(1 - r(1, 3)) < tol, np.abs(1 + r(1, 3)) < tol
+            t1 = np.where(up, np.arctan2(r(2, 1), r(2, 2)), t1)
+            t1 = np.where(down, -np.arctan2(r(2, 1), r(2, 2)), t1)
+            t2 = np.where(up, np.pi / 2, np.where(down, -np.pi / 2, t2))
+            t3 = np.where(up | down, 0.0, t3)
+        elif s in ("ZYZ", "ZXZ"):
+            t2 = np.arctan2(np.sqrt(r(3, 1) ** 2 + r(3, 2) ** 2), r(3, 3))
+            s2 = np.sin(t2)
+            if s == "ZYZ":
+                t1 = np.arctan2(r(2, 3) / s2, r(1, 3) / s2)
+                t3 = np.arctan2(r(3, 2) / s2, -r(3, 1) / s2)
+                up_t3 = np.arctan2(-r(1, 2), r(1, 1))
+                down_t3 = np.arctan2(r(1, 2), -r(1, 1))
+            else:
+                t1 = np.arctan2(r(1, 3) / s2, -r(2, 3) / s2)
+                t3 = np.arctan2(r(3, 1) / s2, r(3, 2) / s2)
+                up_t3 = np.arctan2(r(2, 1), r(1, 1))
+                down_t3 = np.arctan2(-r(2, 1), r(1, 1))
+            up, down = np.abs(1 - r(3, 3)) < tol, np.abs(1 + r(3, 3)) < tol
+            t1 = np.where(up | down, 0.0, t1)
+            t2 = np.where(up, 0.0, np.where(down, np.pi, t2))
+            t3 = np.where(up, up_t3, np.where(down, down_t3, t3))
+        else:
+            raise ValueError(
+                f"sequence: the lecture gives inverse formulas for XYZ, ZYZ and ZXZ only, "
+                f"got {sequence!r}; use euler_from_matrix for any sequence"
+            )
+    return np.stack([t1, t2, t3], axis=-1)
