@@ -9,7 +9,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from ._validate import ORTHONORMALITY_TOL, check_rotation_matrix
+from ._validate import ORTHONORMALITY_TOL, as_float_array, check_rotation_matrix
 
 #: Math functions for one rotation (floats).
 SCALAR = SimpleNamespace(
@@ -37,43 +37,105 @@ ARRAY = SimpleNamespace(
 PLANE = ((1, 2), (2, 0), (0, 1))
 
 
-def rotation_entries(R, name="R", tol=ORTHONORMALITY_TOL):
-    """Validate rotation matrices and return ``(E, ops, batch_shape)``.
+#: Batches are processed in chunks of this many rotations, so that every temporary array stays
+#: in the CPU cache (NumPy then runs at several times the speed of whole-array passes).
+CHUNK = 8192
 
-    ``E[i][j]`` is entry (i, j): a float for a single (3, 3) matrix (fast path, checked in pure
-    Python), or a strided view ``R[..., i, j]`` for a batch. Errors come from
-    :func:`course_lib._validate.check_rotation_matrix`, so their messages are the same.
+
+def _scalar_rotation(R, tol):
+    """Entries of one float64 (3, 3) rotation as Python floats, or None if it fails the check."""
+    E = R.tolist()
+    (a, b, c), (d, e, f), (g, h, i) = E
+    if not all(map(math.isfinite, (a, b, c, d, e, f, g, h, i))):
+        return None
+    det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+    err = max(
+        abs(a * a + d * d + g * g - 1.0),
+        abs(b * b + e * e + h * h - 1.0),
+        abs(c * c + f * f + i * i - 1.0),
+        abs(a * b + d * e + g * h),
+        abs(a * c + d * f + g * i),
+        abs(b * c + e * f + h * i),
+    )
+    if det > 0 and err <= tol and abs(det - 1.0) <= tol:
+        return E
+    return None
+
+
+def _chunk_is_rotation(E, tol):
+    """True if every matrix of a chunk (entries as arrays) passes the rotation check."""
+    (a, b, c), (d, e, f), (g, h, i) = E
+    det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+    err = np.maximum.reduce(
+        [
+            np.abs(a * a + d * d + g * g - 1.0),
+            np.abs(b * b + e * e + h * h - 1.0),
+            np.abs(c * c + f * f + i * i - 1.0),
+            np.abs(a * b + d * e + g * h),
+            np.abs(a * c + d * f + g * i),
+            np.abs(b * c + e * f + h * i),
+            np.abs(det - 1.0),
+        ]
+    )
+    return bool(err.max(initial=0.0) <= tol)  # NaN compares False -> rejected
+
+
+def map_rotations(R, kernel, tail, name="R", tol=ORTHONORMALITY_TOL):
+    """Validate rotation matrices and apply ``kernel`` to their entries.
+
+    ``kernel(E, ops)`` receives ``E[i][j]`` (floats with ``ops = SCALAR`` for a single matrix,
+    arrays over a chunk with ``ops = ARRAY``) and returns the output components as a flat list in
+    C order of ``tail``. Returns an array of shape ``batch + tail``. Invalid input raises the
+    ValueError of :func:`course_lib._validate.check_rotation_matrix`.
     """
     if type(R) is np.ndarray and R.shape == (3, 3) and R.dtype == np.float64:
-        E = R.tolist()
-        (a, b, c), (d, e, f), (g, h, i) = E
-        if all(map(math.isfinite, (a, b, c, d, e, f, g, h, i))):
-            det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
-            err = max(
-                abs(a * a + d * d + g * g - 1.0),
-                abs(b * b + e * e + h * h - 1.0),
-                abs(c * c + f * f + i * i - 1.0),
-                abs(a * b + d * e + g * h),
-                abs(a * c + d * f + g * i),
-                abs(b * c + e * f + h * i),
-            )
-            if det > 0 and err <= tol and abs(det - 1.0) <= tol:
-                return E, SCALAR, None
-    R = check_rotation_matrix(R, name, tol)
+        E = _scalar_rotation(R, tol)
+        if E is not None:
+            return np.array(kernel(E, SCALAR), dtype=float).reshape(tail)
+    R = as_float_array(R, name, (3, 3))
     if R.shape == (3, 3):
-        return R.tolist(), SCALAR, None
-    return [[R[..., i, j] for j in range(3)] for i in range(3)], ARRAY, R.shape[:-2]
+        E = _scalar_rotation(R, tol)
+        if E is None:
+            check_rotation_matrix(R, name, tol)  # raises with the measured deviation
+        return np.array(kernel(E, SCALAR), dtype=float).reshape(tail)
+    batch = R.shape[:-2]
+    flat = R.reshape(-1, 3, 3)
+    size = int(np.prod(tail))
+    out = np.empty((flat.shape[0], size))
+    for c0 in range(0, flat.shape[0], CHUNK):
+        block = flat[c0 : c0 + CHUNK]
+        E = [[block[:, i, j] for j in range(3)] for i in range(3)]
+        if not _chunk_is_rotation(E, tol):
+            check_rotation_matrix(R, name, tol)  # raises with the measured deviation
+        for n, v in enumerate(kernel(E, ARRAY)):
+            out[c0 : c0 + CHUNK, n] = v
+    return out.reshape(tuple(batch) + tuple(tail))
 
 
-def assemble(E, batch_shape):
-    """Turn nine entries back into an ndarray of shape batch_shape + (3, 3)."""
-    if batch_shape is None:
-        return np.array(E, dtype=float)
-    out = np.empty(tuple(batch_shape) + (3, 3))
-    for i in range(3):
-        for j in range(3):
-            out[..., i, j] = E[i][j]
-    return out
+def map_vectors(x, width, kernel, tail, check=None):
+    """Apply ``kernel(components, ops)`` to vectors of length ``width`` (already validated).
+
+    ``x`` is a float array of shape (..., width); the kernel gets a list of ``width`` components
+    (floats for a single vector, arrays over a chunk otherwise) and returns the output components
+    flat in C order of ``tail``. ``check(components, ops)``, if given, may raise on a chunk.
+    """
+    if x.shape == (width,):
+        comps = x.tolist()
+        if check is not None:
+            check(comps, SCALAR)
+        return np.array(kernel(comps, SCALAR), dtype=float).reshape(tail)
+    batch = x.shape[:-1]
+    flat = x.reshape(-1, width)
+    size = int(np.prod(tail))
+    out = np.empty((flat.shape[0], size))
+    for c0 in range(0, flat.shape[0], CHUNK):
+        block = flat[c0 : c0 + CHUNK]
+        comps = [block[:, n] for n in range(width)]
+        if check is not None:
+            check(comps, ARRAY)
+        for n, v in enumerate(kernel(comps, ARRAY)):
+            out[c0 : c0 + CHUNK, n] = v
+    return out.reshape(tuple(batch) + tuple(tail))
 
 
 def simple(axis, c, s, one=1.0, zero=0.0):

@@ -144,8 +144,10 @@ def check_quaternion(q, name="q"):
     n = np.sqrt((q * q).sum(-1))
     small = n < ZERO_LENGTH_TOL
     if np.any(small):
-        raise ValueError(f"{name} is the zero quaternion (|{name}| = {float(np.min(n)):.3g})"
-                         f"{_where(small)}; it has no inverse and describes no rotation")
+        raise ValueError(
+            f"{name} is the zero quaternion (|{name}| = {float(np.min(n)):.3g})"
+            f"{_where(small)}; it has no inverse and describes no rotation"
+        )
     return q
 
 
@@ -182,7 +184,9 @@ def check_sequence(sequence):
             f"rotations with frame='body' or frame='space' (lower case means 'extrinsic' in scipy)"
         )
     if len(s) != 3 or not set(s) <= set(_AXES):
-        raise ValueError(f"sequence must be three of the letters X, Y, Z (e.g. 'XYZ'), got {sequence!r}")
+        raise ValueError(
+            f"sequence must be three of the letters X, Y, Z (e.g. 'XYZ'), got {sequence!r}"
+        )
     if s[0] == s[1] or s[1] == s[2]:
         raise ValueError(
             f"sequence {sequence!r} rotates twice in a row about the same axis; two consecutive "

@@ -51,13 +51,14 @@ within :data:`GIMBAL_LOCK_TOL` (a few ulps). The slide's formulas, which divide 
 :math:`\cos\theta_2`, are available as :func:`euler_from_matrix_lecture` for comparison.
 """
 
+import functools
 import math
 import warnings
 
 import numpy as np
 
 from . import _entries as en
-from ._validate import ORTHONORMALITY_TOL, as_float_array, check_frame, check_sequence
+from ._validate import as_float_array, check_frame, check_sequence
 
 __all__ = [
     "SEQUENCES",
@@ -93,24 +94,26 @@ class GimbalLockWarning(UserWarning):
     """
 
 
-def _entries_of_angles(angles):
-    """Validate angles (..., 3) and return (t1, t2, t3, ops, batch_shape)."""
-    if type(angles) in (list, tuple) and len(angles) == 3:
-        try:
-            t = [float(a) for a in angles]
-        except (TypeError, ValueError):
-            t = None
-        if t is not None and all(map(math.isfinite, t)):
-            return t[0], t[1], t[2], en.SCALAR, None
-    a = as_float_array(angles, "angles", (3,))
-    if a.shape == (3,):
-        t = a.tolist()
-        return t[0], t[1], t[2], en.SCALAR, None
-    return a[..., 0], a[..., 1], a[..., 2], en.ARRAY, a.shape[:-1]
+def _angles(angles):
+    """Validate Euler angles (..., 3) as a float array (fast for a plain triple)."""
+    if type(angles) is np.ndarray and angles.dtype == np.float64:
+        if angles.shape == (3,) and all(map(math.isfinite, angles.tolist())):
+            return angles
+    return as_float_array(angles, "angles", (3,))
 
 
 def _body_sequence(sequence, frame):
     """Axis indices of the equivalent body-fixed sequence, and whether angles are reversed."""
+    try:
+        return _body_sequence_cached(sequence, frame)
+    except TypeError:  # unhashable: let the checks explain
+        check_sequence(sequence)
+        check_frame(frame)
+        raise
+
+
+@functools.lru_cache(maxsize=128)
+def _body_sequence_cached(sequence, frame):
     seq = check_sequence(sequence)
     if check_frame(frame) == "space":
         return seq[::-1], True
@@ -152,15 +155,16 @@ def matrix_from_euler(angles, sequence="XYZ", frame="body"):
            [-0.3245,  0.7209, -0.6124],
            [-0.928 , -0.1174,  0.3536]])
     """
-    t1, t2, t3, ops, batch = _entries_of_angles(angles)
     (a, b, c), reverse = _body_sequence(sequence, frame)
-    if reverse:
-        t1, t3 = t3, t1
-    one, zero = (1.0, 0.0) if batch is None else (np.ones(batch), np.zeros(batch))
-    E = en.simple(c, ops.cos(t3), ops.sin(t3), one, zero)
-    E = en.premultiply(b, ops.cos(t2), ops.sin(t2), E)
-    E = en.premultiply(a, ops.cos(t1), ops.sin(t1), E)
-    return en.assemble(E, batch)
+
+    def kernel(t, ops):
+        t1, t2, t3 = t[::-1] if reverse else t
+        E = en.simple(c, ops.cos(t3), ops.sin(t3))
+        E = en.premultiply(b, ops.cos(t2), ops.sin(t2), E)
+        E = en.premultiply(a, ops.cos(t1), ops.sin(t1), E)
+        return [e for row in E for e in row]
+
+    return en.map_vectors(_angles(angles), 3, kernel, (3, 3))
 
 
 def _wrap(t, ops):
@@ -170,10 +174,10 @@ def _wrap(t, ops):
 
 
 def _middle(E, seq, ops, second):
-    """Middle angle theta2 of the body-fixed sequence seq = (i, j, l)."""
-    i, j, l = seq
+    """Middle angle theta2 of the body-fixed sequence seq = (i, j, last)."""
+    i, j, last = seq
     k = 3 - i - j
-    if i == l:  # classical: R[i, i] = cos(t2), |sin(t2)| from the rest of row i
+    if i == last:  # classical: R[i, i] = cos(t2), |sin(t2)| from the rest of row i
         t2 = ops.atan2(ops.hypot(E[i][j], E[i][k]), E[i][i])
         return _wrap(-t2, ops) if second else t2
     # Tait-Bryan: R[i, k] = sigma sin(t2), |cos(t2)| from the rest of row i
@@ -189,16 +193,16 @@ def _first(E, seq, ops, second):
     axis k with the sign ``sw`` of cos(t2) (Tait-Bryan) or of +-sin(t2) (classical).
     Returns (t1, |v_perp|), the latter for the gimbal-lock test.
     """
-    i, j, l = seq
+    i, j, last = seq
     k = 3 - i - j
     n1, n2 = en.PLANE[i]
-    if i == l:
+    if i == last:
         sw = en.simple(j, 0.0, 1.0)[k][i]  # R_j(pi/2)[k, i] = +-1
     else:
         sw = 1.0
     if second:
         sw = -sw
-    v1, v2 = E[n1][l], E[n2][l]
+    v1, v2 = E[n1][last], E[n2][last]
     if k == n1:
         t1 = ops.atan2(sw * v2, sw * v1)
     else:
@@ -208,7 +212,7 @@ def _first(E, seq, ops, second):
 
 def _decompose(E, seq, ops, second, zero_first):
     """Angles (t1, t2, t3) of the body-fixed sequence seq, and the gimbal-lock mask."""
-    i, j, l = seq
+    i, j, last = seq
     t2 = _middle(E, seq, ops, second)
     t1, vperp = _first(E, seq, ops, second)
     lock = vperp <= GIMBAL_LOCK_TOL
@@ -223,7 +227,7 @@ def _decompose(E, seq, ops, second, zero_first):
     # t3 from the residual rotation R_j(t2)^T R_i(t1)^T R = R_l(t3).
     c1, s1 = ops.cos(t1), ops.sin(t1)
     M = en.premultiply_transpose(j, c2, s2, en.premultiply_transpose(i, c1, s1, E))
-    y, x = en.angle_about(l, M)
+    y, x = en.angle_about(last, M)
     t3 = ops.atan2(y, x)
     if ops.any(lock) and not zero_first:
         t3 = ops.where(lock, 0.0, t3)
@@ -271,18 +275,23 @@ def euler_from_matrix(R, sequence="XYZ", frame="body", both=False):
     array([[  60.,   45.,  -75.],
            [-120.,  135.,  105.]])
     """
-    (i, j, l), reverse = _body_sequence(sequence, frame)
-    E, ops, batch = en.rotation_entries(R, "R")
-    zero_first = (i == l) != reverse
-    roots = []
-    locked = False
-    for second in (False, True) if both else (False,):
-        t1, t2, t3, lock = _decompose(E, (i, j, l), ops, second, zero_first)
-        locked = locked or bool(ops.any(lock))
-        roots.append((t3, t2, t1) if reverse else (t1, t2, t3))
+    (i, j, last), reverse = _body_sequence(sequence, frame)
+    zero_first = (i == last) != reverse
+    locked = []
+
+    def kernel(E, ops):
+        values = []
+        for second in (False, True) if both else (False,):
+            t1, t2, t3, lock = _decompose(E, (i, j, last), ops, second, zero_first)
+            if ops.any(lock):
+                locked.append(True)
+            values += [t3, t2, t1] if reverse else [t1, t2, t3]
+        return values
+
+    out = en.map_rotations(R, kernel, (2, 3) if both else (3,))
     if locked:
         name = "-".join(sequence.replace("-", ""))
-        zero = "theta1 = 0" if i == l else "theta3 = 0"
+        zero = "theta1 = 0" if i == last else "theta3 = 0"
         warnings.warn(
             f"gimbal lock: the middle angle of the {frame}-fixed {name} sequence is at a "
             f"singularity, so only theta1 +/- theta3 is determined; returning the lecture's "
@@ -290,14 +299,7 @@ def euler_from_matrix(R, sequence="XYZ", frame="body", both=False):
             GimbalLockWarning,
             stacklevel=2,
         )
-    if batch is None:
-        out = np.array(roots, dtype=float)
-        return out if both else out[0]
-    out = np.empty(tuple(batch) + (len(roots), 3))
-    for r, angles in enumerate(roots):
-        for a, t in enumerate(angles):
-            out[..., r, a] = t
-    return out if both else out[..., 0, :]
+    return out
 
 
 def is_gimbal_lock(R, sequence="XYZ", frame="body", tol=GIMBAL_LOCK_TOL):
@@ -312,10 +314,12 @@ def is_gimbal_lock(R, sequence="XYZ", frame="body", tol=GIMBAL_LOCK_TOL):
     True
     """
     seq, _ = _body_sequence(sequence, frame)
-    E, ops, batch = en.rotation_entries(R, "R")
-    _, vperp = _first(E, seq, ops, False)
-    lock = vperp <= tol
-    return bool(lock) if batch is None else np.asarray(lock)
+
+    def kernel(E, ops):
+        return [ops.where(_first(E, seq, ops, False)[1] <= tol, 1.0, 0.0)]
+
+    lock = en.map_rotations(R, kernel, ()) > 0.5
+    return bool(lock) if lock.ndim == 0 else lock
 
 
 def euler_from_matrix_lecture(R, sequence="XYZ", tol=1e-12):

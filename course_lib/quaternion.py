@@ -25,6 +25,8 @@ because :math:`\max|\varepsilon_i| \ge \tfrac12`) and gets the others from
 :math:`r_{ij}+r_{ji} = 4\varepsilon_i\varepsilon_j`.
 """
 
+import math
+
 import numpy as np
 
 from . import _entries as en
@@ -82,8 +84,9 @@ def euler_parameters_from_axis_angle(k, phi):
     """
     k = check_axis(k, "k")
     half = 0.5 * as_angle(phi, "phi")
-    s = np.sin(half)[..., None]
-    q = np.concatenate(np.broadcast_arrays(np.cos(half)[..., None], k * s), axis=-1)
+    q = np.empty(np.broadcast_shapes(k.shape[:-1], half.shape) + (4,))
+    q[..., 0] = np.cos(half)
+    q[..., 1:] = k * np.sin(half)[..., None]
     return _positive_scalar(q)
 
 
@@ -148,21 +151,34 @@ def matrix_from_euler_parameters(eps):
            [ 0.    ,  0.    ,  1.    ]])
     """
     q = as_float_array(eps, "eps", (4,))
-    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+
+    def check(comps, ops):
+        w, x, y, z = comps
+        n2 = w * w + x * x + y * y + z * z
+        if ops is en.SCALAR:
+            ok = abs(n2 - 1.0) <= UNIT_NORM_TOL
+        else:
+            ok = np.abs(n2 - 1.0).max(initial=0.0) <= UNIT_NORM_TOL
+        if not ok:
+            check_unit_quaternion(q, "eps")  # raises with the measured norm
+
+    return en.map_vectors(q, 4, _matrix_kernel, (3, 3), check)
+
+
+def _matrix_kernel(comps, ops):
+    """Entries of R(eps), divided by |eps|^2 so that a slightly non-unit eps still gives R."""
+    w, x, y, z = comps
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
-    n2 = ww + xx + yy + zz
-    if np.any(np.abs(n2 - 1.0) > UNIT_NORM_TOL):
-        q = check_unit_quaternion(q, "eps")  # raises with the measured norm
-    if np.any(n2 != 1.0):
-        inv = 1.0 / n2
-        ww, xx, yy, zz = ww * inv, xx * inv, yy * inv, zz * inv
-        w, x, y, z = (c * np.sqrt(inv) for c in (w, x, y, z))
-    E = [
-        [ww + xx - yy - zz, 2 * (x * y - w * z), 2 * (w * y + x * z)],
-        [2 * (w * z + x * y), ww - xx + yy - zz, 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (w * x + y * z), ww - xx - yy + zz],
-    ]
-    return en.assemble(E, None if q.ndim == 1 else q.shape[:-1])
+    inv = 2.0 / (ww + xx + yy + zz)
+    x2, y2, z2 = x * inv, y * inv, z * inv
+    wx, wy, wz = w * x2, w * y2, w * z2
+    xy, xz, yz = x * y2, x * z2, y * z2
+    xx, yy, zz = x * x2, y * y2, z * z2
+    return [
+        1.0 - yy - zz, xy - wz, xz + wy,
+        xy + wz, 1.0 - xx - zz, yz - wx,
+        xz - wy, yz + wx, 1.0 - xx - yy,
+    ]  # fmt: skip
 
 
 def euler_parameters_from_matrix(R):
@@ -196,31 +212,24 @@ def euler_parameters_from_matrix(R):
     >>> euler_parameters_from_matrix(np.diag([1.0, -1.0, -1.0]))  # 180 degrees about X
     array([0., 1., 0., 0.])
     """
-    E, ops, batch = en.rotation_entries(R, "R")
+    return en.map_rotations(R, _shepperd_kernel, (4,))
+
+
+def _shepperd_kernel(E, ops):
     (r11, r12, r13), (r21, r22, r23), (r31, r32, r33) = E
     tr = r11 + r22 + r33
-    K = [
-        [1.0 + tr, r32 - r23, r13 - r31, r21 - r12],
-        [None, 1.0 + 2.0 * r11 - tr, r12 + r21, r13 + r31],
-        [None, None, 1.0 + 2.0 * r22 - tr, r23 + r32],
-        [None, None, None, 1.0 + 2.0 * r33 - tr],
-    ]
-    for a in range(4):
-        for b in range(a):
-            K[a][b] = K[b][a]
-    diag = [K[a][a] for a in range(4)]
-    if batch is None:
-        row = K[max(range(4), key=diag.__getitem__)]
-        n = ops.sqrt(sum(c * c for c in row))
-        sign = -1.0 if row[0] < 0.0 else 1.0
-        return np.array([sign * c / n for c in row])
-    m = np.argmax(np.stack(diag), axis=0)
+    d0, d1, d2, d3 = 1.0 + tr, 1.0 + 2.0 * r11 - tr, 1.0 + 2.0 * r22 - tr, 1.0 + 2.0 * r33 - tr
+    a1, a2, a3 = r32 - r23, r13 - r31, r21 - r12  # 4 e0 e_i
+    s12, s13, s23 = r12 + r21, r13 + r31, r23 + r32  # 4 e_i e_j
+    K = ((d0, a1, a2, a3), (a1, d1, s12, s13), (a2, s12, d2, s23), (a3, s13, s23, d3))
+    if ops is en.SCALAR:
+        row = K[max(range(4), key=(d0, d1, d2, d3).__getitem__)]
+        scale = (-1.0 if row[0] < 0.0 else 1.0) / math.sqrt(sum(c * c for c in row))
+        return [c * scale for c in row]
+    m = np.argmax(np.stack([d0, d1, d2, d3]), axis=0)
     row = [np.choose(m, [K[a][b] for a in range(4)]) for b in range(4)]
     scale = np.where(row[0] < 0.0, -1.0, 1.0) / np.sqrt(sum(c * c for c in row))
-    out = np.empty(tuple(batch) + (4,))
-    for b in range(4):
-        out[..., b] = row[b] * scale
-    return out
+    return [c * scale for c in row]
 
 
 def euler_parameters_from_matrix_lecture(R):
@@ -341,9 +350,9 @@ def pauli_from_quaternion(q):
 
     Examples
     --------
-    >>> pauli_from_quaternion([0, 1, 0, 0]) @ pauli_from_quaternion([0, 1, 0, 0])
-    array([[-1.+0.j,  0.+0.j],
-           [ 0.+0.j, -1.+0.j]])
+    >>> E1 = pauli_from_quaternion([0, 1, 0, 0])
+    >>> bool(np.allclose(E1 @ E1, -np.eye(2)))  # i^2 = -1
+    True
     """
     q = as_float_array(q, "q", (4,))
     q0, q1, q2, q3 = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
@@ -395,4 +404,3 @@ def slerp(q0, q1, t):
         w1 = np.where(small, t, np.sin(t * omega) / s)
     q = w0 * a + w1 * b
     return q / np.sqrt((q * q).sum(-1, keepdims=True))
-
