@@ -1,0 +1,149 @@
+"""Fixtures of the browser tests: Chromium, a private JupyterLab server, one page per test.
+
+Scopes: one scratch folder, one server and one Chromium for the whole run; a fresh page (and a
+fresh JupyterLab workspace) for each test, whose kernels are shut down after it.
+
+Without Chromium the tests are skipped with a reason that says how to install it; under CI
+(``CI=true``) they fail instead. The measured latencies, the screenshots and any skip are
+printed in a "browser test" section of pytest's terminal summary, so they show without ``-s``.
+"""
+
+from __future__ import annotations
+
+import atexit
+import importlib
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+import pytest
+from fixture_notebooks import copy_course_notebooks, write_fixture_notebooks
+from jupyter_harness import (
+    ARTIFACTS_DIR,
+    CHROMIUM_MISSING,
+    REPO_ROOT,
+    JupyterServer,
+    find_chromium,
+    kill_leftovers,
+    launch_chromium,
+    save_screenshot,
+)
+
+_REPORT: list[str] = []
+
+
+def _skip_or_fail(reason: str) -> None:
+    if os.environ.get("CI") == "true":
+        pytest.fail(f"{reason} -- under CI (CI=true) a skipped browser test is a failure")
+    if reason not in _REPORT:
+        _REPORT.append(reason)
+    pytest.skip(reason)
+
+
+@pytest.fixture(scope="session")
+def browser_report():
+    """Lines for the "browser test" section of the terminal summary."""
+    return _REPORT
+
+
+@pytest.fixture(scope="session")
+def chromium_executable():
+    path = find_chromium()
+    if path is None:
+        _skip_or_fail(CHROMIUM_MISSING)
+    return path
+
+
+@pytest.fixture(scope="session")
+def playwright_api(chromium_executable):
+    try:
+        sync_api = importlib.import_module("playwright.sync_api")
+    except ImportError:
+        _skip_or_fail(
+            "browser test skipped: the Python package playwright is missing; install the test "
+            'extra with `python -m pip install -e ".[test]"`'
+        )
+    manager = sync_api.sync_playwright().start()
+    yield manager
+    manager.stop()
+
+
+@pytest.fixture(scope="session")
+def scratch_dir(chromium_executable):
+    """The run's scratch folder; at the end, fail if a process that names it is still alive."""
+    path = Path(tempfile.mkdtemp(prefix="course-browser-"))
+    atexit.register(kill_leftovers, str(path))
+    yield path
+    leftovers = kill_leftovers(str(path))
+    log = path / "jupyter-server.log"
+    if log.exists():
+        ARTIFACTS_DIR.mkdir(parents=True, exist_ok=True)
+        shutil.copy(log, ARTIFACTS_DIR / "jupyter-server.log")
+    shutil.rmtree(path, ignore_errors=True)
+    if leftovers:
+        pytest.fail("the browser test left processes behind (now killed):\n" + "\n".join(leftovers))
+
+
+def _explorer_exists() -> bool:
+    try:
+        widgets = importlib.import_module("course_lib.widgets")
+    except Exception:  # noqa: BLE001 - any failure means "not usable yet"
+        return False
+    return hasattr(widgets, "euler_explorer")
+
+
+@pytest.fixture(scope="session")
+def jupyter_server(scratch_dir):
+    """JupyterLab on 127.0.0.1 (random port and token), root_dir holding copies of notebooks/."""
+    server = JupyterServer(scratch_dir)
+    server.root.mkdir(parents=True, exist_ok=True)
+    copy_course_notebooks(REPO_ROOT / "notebooks", server.root)
+    write_fixture_notebooks(server.root, stand_in=not _explorer_exists())
+    atexit.register(server.stop)
+    try:
+        server.start(timeout=60)
+        yield server
+    finally:
+        server.stop()
+
+
+@pytest.fixture(scope="session")
+def browser_context(playwright_api, chromium_executable, scratch_dir):
+    context = launch_chromium(playwright_api, chromium_executable, scratch_dir / "chromium-profile")
+    try:
+        yield context
+    finally:
+        context.close()
+
+
+@pytest.hookimpl(hookwrapper=True, tryfirst=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    report = outcome.get_result()
+    setattr(item, f"_browser_rep_{report.when}", report)
+
+
+@pytest.fixture
+def lab_page(browser_context, jupyter_server, request):
+    """A new browser tab; on failure a screenshot goes to test-artifacts/browser/."""
+    page = browser_context.new_page()
+    page.set_default_timeout(15_000)
+    yield page
+    report = getattr(request.node, "_browser_rep_call", None)
+    if report is not None and report.failed and page.url.startswith("http"):
+        try:
+            shot = save_screenshot(page, f"failure-{request.node.name}.png")
+            _REPORT.append(f"{request.node.name} failed; screenshot: {shot}")
+        except Exception:  # noqa: BLE001 - the failure itself is what matters
+            pass
+    page.close()
+    jupyter_server.shutdown_kernels()
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    if not _REPORT:
+        return
+    terminalreporter.write_sep("-", "browser test")
+    for line in _REPORT:
+        terminalreporter.write_line(line)

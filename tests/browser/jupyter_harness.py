@@ -1,0 +1,988 @@
+"""Harness for the browser tests: a private JupyterLab server, headless Chromium, page helpers.
+
+The browser tests check what a student sees, which nbval cannot: that the widgets render, that
+ipympl's frontend paints the figure as an image, and that moving a slider turns the dice.
+
+* :class:`JupyterServer` starts ``python -m jupyterlab`` from the environment that runs the
+  tests (under ``make test`` that is the project's ``.venv``) on 127.0.0.1, a free port and a
+  random token, with every Jupyter/IPython/matplotlib directory inside a scratch folder. It stops
+  the server through the REST API, then by killing its process group, and reports any process
+  whose command line still names the scratch folder (kernels, Chromium) after killing it.
+* :func:`launch_chromium` starts the system Chromium (Debian's ``chromium``) through Playwright
+  with a fresh profile in the scratch folder.
+* The page helpers open a notebook, wait (always with a bound) for the kernel, run all cells,
+  wait for them to finish, and read what is on the screen. A dead kernel, a server that does not
+  answer or a missing widget frontend end the wait at once with a clear message.
+
+Everything here raises :class:`BrowserTestError` (an ``AssertionError``), so pytest reports a
+failure with the message rather than an error deep inside Playwright.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import secrets
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.parse
+import urllib.request
+from pathlib import Path
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+ARTIFACTS_DIR = REPO_ROOT / "test-artifacts" / "browser"
+
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
+CHROMIUM_MISSING = (
+    "browser test skipped: Chromium not found; install it with "
+    "`sudo apt-get install chromium` (Debian/Ubuntu)"
+)
+
+WIDGET_HINT = (
+    "the widget frontend seems missing or stale: reinstall the course environment "
+    "(`python -m pip install -r environment.txt`, which brings jupyterlab_widgets and ipympl) "
+    "and restart JupyterLab"
+)
+
+# A traceback in an output, as IPython renders one: "Traceback (most recent call last)" or a
+# line that starts with the exception's name ("NameError: ...", "SyntaxError: ..."). Warnings
+# ("file.py:12: UserWarning: ...") start with a path and do not match.
+TRACEBACK_RE = re.compile(
+    r"Traceback \(most recent call last\)|^\s*[A-Za-z_][\w.]*(?:Error|Exception|Exit)\b\s*:",
+    re.MULTILINE,
+)
+# A widget or an ipympl canvas that the frontend did not render shows its text/plain repr.
+WIDGET_AS_TEXT_RE = re.compile(
+    r"^(?:Canvas|VBox|HBox|Box|GridBox|AppLayout|IntSlider|FloatSlider|Dropdown|ToggleButtons"
+    r"|HTML|Output)\(",
+    re.MULTILINE,
+)
+
+
+class BrowserTestError(AssertionError):
+    """A browser-test failure with a message meant for a person."""
+
+
+class ServerDidNotStart(BrowserTestError):
+    """The Jupyter server exited or did not answer /api/status in time."""
+
+
+class KernelDied(BrowserTestError):
+    """The notebook's kernel died (JupyterLab shows "Kernel Restarting" or "Dead")."""
+
+
+class NotebookError(BrowserTestError):
+    """A cell produced an error output."""
+
+
+# --------------------------------------------------------------------------------------------
+# Chromium and the scratch folder
+# --------------------------------------------------------------------------------------------
+
+
+def find_chromium() -> str | None:
+    """Path of a Chromium executable: $CHROMIUM, else ``chromium``, else ``chromium-browser``."""
+    candidates = [os.environ.get("CHROMIUM", ""), "chromium", "chromium-browser"]
+    for name in candidates:
+        if not name:
+            continue
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+def free_port() -> int:
+    """A TCP port on 127.0.0.1 that is free right now."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+def processes_mentioning(text: str) -> list[tuple[int, str]]:
+    """(pid, command line) of every process whose command line contains ``text``."""
+    found = []
+    own = os.getpid()
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit() or int(entry.name) == own:
+            continue
+        try:
+            raw = (entry / "cmdline").read_bytes()
+        except OSError:
+            continue
+        cmdline = raw.replace(b"\0", b" ").decode(errors="replace").strip()
+        if text in cmdline:
+            found.append((int(entry.name), cmdline))
+    return found
+
+
+def kill_leftovers(text: str, grace: float = 3.0) -> list[str]:
+    """Kill (TERM, then KILL) every process whose command line contains ``text``.
+
+    Returns a description of each process that was still there, so that the caller can fail.
+    """
+    leftovers = processes_mentioning(text)
+    for pid, _ in leftovers:
+        try:
+            os.kill(pid, signal.SIGTERM)
+        except ProcessLookupError:
+            pass
+    deadline = time.monotonic() + grace
+    while time.monotonic() < deadline and processes_mentioning(text):
+        time.sleep(0.1)
+    for pid, _ in processes_mentioning(text):
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    return [f"pid {pid}: {cmd[:200]}" for pid, cmd in leftovers]
+
+
+def launch_chromium(playwright, executable: str, profile_dir: Path):
+    """Start headless Chromium with a fresh profile; returns Playwright's persistent context."""
+    profile_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        context = playwright.chromium.launch_persistent_context(
+            str(profile_dir),
+            executable_path=executable,
+            headless=True,
+            args=CHROMIUM_ARGS,
+            viewport={"width": 1280, "height": 1000},
+            timeout=60_000,
+        )
+    except Exception as exc:  # Playwright's errors are long; keep the first lines
+        first = "\n".join(str(exc).splitlines()[:8])
+        raise BrowserTestError(f"Chromium ({executable}) did not start: {first}") from exc
+    context.set_default_timeout(15_000)
+    context.set_default_navigation_timeout(60_000)
+    return context
+
+
+# --------------------------------------------------------------------------------------------
+# The Jupyter server
+# --------------------------------------------------------------------------------------------
+
+
+class JupyterServer:
+    """A private JupyterLab server on 127.0.0.1 with a random port and token.
+
+    Parameters
+    ----------
+    scratch : Path
+        Empty folder owned by the test run. The server's root_dir is ``scratch/root``; all of
+        Jupyter's, IPython's and matplotlib's config, data and runtime folders go in there too,
+        so that the kernel's connection file, and so every process the server starts, names it.
+    python : str
+        Interpreter whose ``jupyterlab`` is started (default: the one running the tests).
+    """
+
+    def __init__(self, scratch: Path, python: str = sys.executable):
+        self.scratch = Path(scratch)
+        self.root = self.scratch / "root"
+        self.python = python
+        self.token = secrets.token_hex(24)
+        self.port: int | None = None
+        self.proc: subprocess.Popen | None = None
+        self.log_path = self.scratch / "jupyter-server.log"
+        self.startup_seconds: float | None = None
+
+    # -- environment -------------------------------------------------------------------------
+    def _env(self) -> dict[str, str]:
+        env = dict(os.environ)
+        dirs = {
+            "JUPYTER_CONFIG_DIR": "jupyter-config",
+            "JUPYTER_DATA_DIR": "jupyter-data",
+            "JUPYTER_RUNTIME_DIR": "jupyter-runtime",
+            "JUPYTERLAB_SETTINGS_DIR": "lab-settings",
+            "JUPYTERLAB_WORKSPACES_DIR": "lab-workspaces",
+            "IPYTHONDIR": "ipython",
+            "MPLCONFIGDIR": "matplotlib",
+        }
+        for var, sub in dirs.items():
+            path = self.scratch / sub
+            path.mkdir(parents=True, exist_ok=True)
+            env[var] = str(path)
+        env["JUPYTER_PLATFORM_DIRS"] = "1"
+        # What a student has under `make lab`: no forced backend, not in grading mode.
+        env.pop("MPLBACKEND", None)
+        env.pop("COURSE_LIB_GRADING", None)
+        env["PATH"] = str(Path(self.python).parent) + os.pathsep + env.get("PATH", "")
+        env["PYTHONUNBUFFERED"] = "1"
+        return env
+
+    def _write_lab_settings(self) -> None:
+        # No news / update toast over the notebook.
+        path = self.scratch / "lab-settings" / "@jupyterlab" / "apputils-extension"
+        path.mkdir(parents=True, exist_ok=True)
+        (path / "notification.jupyterlab-settings").write_text(
+            json.dumps({"fetchNews": "false", "checkForUpdates": False})
+        )
+
+    # -- start / stop ------------------------------------------------------------------------
+    def start(self, timeout: float = 60.0, attempts: int = 3) -> None:
+        """Start the server and wait (at most ``timeout`` s) until /api/status answers."""
+        self.root.mkdir(parents=True, exist_ok=True)
+        self._write_lab_settings()
+        env = self._env()
+        for attempt in range(1, attempts + 1):
+            self.port = free_port()
+            cmd = [
+                self.python,
+                "-m",
+                "jupyterlab",
+                "--no-browser",
+                "--ServerApp.ip=127.0.0.1",
+                f"--ServerApp.port={self.port}",
+                "--ServerApp.port_retries=0",
+                "--ServerApp.allow_root=True",
+                f"--IdentityProvider.token={self.token}",
+                f"--ServerApp.root_dir={self.root}",
+                "--LabApp.news_url=None",
+                "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
+                # window.jupyterapp, to read kernel states and cell outputs exactly
+                "--LabApp.expose_app_in_browser=True",
+            ]
+            log = open(self.log_path, "ab")  # noqa: SIM115 - closed by the child's exit
+            t0 = time.monotonic()
+            try:
+                self.proc = subprocess.Popen(
+                    cmd,
+                    cwd=self.root,
+                    env=env,
+                    stdin=subprocess.DEVNULL,
+                    stdout=log,
+                    stderr=subprocess.STDOUT,
+                    start_new_session=True,
+                )
+            finally:
+                log.close()
+            try:
+                self._wait_ready(timeout)
+            except ServerDidNotStart:
+                port_taken = "address already in use" in self.log_tail().lower()
+                if port_taken and attempt < attempts:
+                    self._kill_group()
+                    continue
+                self._kill_group()
+                raise
+            self.startup_seconds = time.monotonic() - t0
+            return
+
+    def _wait_ready(self, timeout: float) -> None:
+        deadline = time.monotonic() + timeout
+        last_error = "no answer yet"
+        while time.monotonic() < deadline:
+            rc = self.proc.poll()
+            if rc is not None:
+                raise ServerDidNotStart(
+                    f"the Jupyter server exited with code {rc} before it answered.\n"
+                    f"Its output ({self.log_path}):\n{self.log_tail()}"
+                )
+            try:
+                status, _ = self.api("GET", "/api/status", timeout=2)
+                if status == 200:
+                    return
+                last_error = f"HTTP {status}"
+            except OSError as exc:
+                last_error = str(exc)
+            time.sleep(0.2)
+        raise ServerDidNotStart(
+            f"the Jupyter server did not answer /api/status within {timeout:.0f} s "
+            f"(last: {last_error}).\nIts output ({self.log_path}):\n{self.log_tail()}"
+        )
+
+    def _kill_group(self) -> None:
+        if self.proc is None or self.proc.poll() is not None:
+            return
+        for sig, wait in ((signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+            try:
+                os.killpg(self.proc.pid, sig)
+            except ProcessLookupError:
+                return
+            try:
+                self.proc.wait(timeout=wait)
+                return
+            except subprocess.TimeoutExpired:
+                continue
+
+    def stop(self) -> None:
+        """Shut down: REST API first (it stops the kernels), then kill the process group."""
+        if self.proc is None:
+            return
+        if self.proc.poll() is None:
+            try:
+                self.api("POST", "/api/shutdown", timeout=5)
+            except OSError:
+                pass
+            try:
+                self.proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                pass
+        self._kill_group()
+
+    def log_tail(self, lines: int = 40) -> str:
+        try:
+            text = self.log_path.read_text(errors="replace")
+        except OSError:
+            return "(no server log)"
+        return "\n".join(text.splitlines()[-lines:]) or "(the server printed nothing)"
+
+    # -- REST --------------------------------------------------------------------------------
+    def url(self, path: str) -> str:
+        return f"http://127.0.0.1:{self.port}{path}"
+
+    def api(self, method: str, path: str, body=None, timeout: float = 5.0):
+        """Call the server's REST API; returns (HTTP status, decoded JSON or None)."""
+        data = None if body is None else json.dumps(body).encode()
+        request = urllib.request.Request(self.url(path), data=data, method=method)
+        request.add_header("Authorization", f"token {self.token}")
+        if data is not None:
+            request.add_header("Content-Type", "application/json")
+        try:
+            with urllib.request.urlopen(request, timeout=timeout) as response:
+                raw = response.read()
+                status = response.status
+        except urllib.error.HTTPError as exc:
+            return exc.code, None
+        try:
+            return status, json.loads(raw) if raw else None
+        except json.JSONDecodeError:
+            return status, None
+
+    def shutdown_kernels(self) -> None:
+        """Stop every kernel (between tests, so that they do not compete for the CPU)."""
+        try:
+            status, sessions = self.api("GET", "/api/sessions")
+            for session in sessions or []:
+                self.api("DELETE", f"/api/sessions/{session['id']}", timeout=10)
+            status, kernels = self.api("GET", "/api/kernels")
+            for kernel in kernels or []:
+                self.api("DELETE", f"/api/kernels/{kernel['id']}", timeout=10)
+        except OSError:
+            pass
+
+    def contents_exists(self, path: str) -> tuple[bool, str]:
+        """Whether ``path`` (relative to root_dir) exists for the server, and its type."""
+        quoted = urllib.request.quote(path.lstrip("/"))
+        status, model = self.api("GET", f"/api/contents/{quoted}?content=0")
+        if status == 200 and model:
+            return True, model.get("type", "")
+        return False, f"HTTP {status}"
+
+    def lab_url(self, notebook: str) -> str:
+        """URL that opens ``notebook`` in a fresh JupyterLab workspace, logged in by token."""
+        quoted = urllib.request.quote(notebook)
+        return self.url(f"/lab/tree/{quoted}?reset&token={self.token}")
+
+
+# --------------------------------------------------------------------------------------------
+# Page helpers
+# --------------------------------------------------------------------------------------------
+
+# Snapshot of one notebook panel, read through window.jupyterapp (exact model state) and the DOM
+# (what is on screen). ``path`` is the notebook's path relative to root_dir.
+_PANEL_STATE_JS = r"""
+(path) => {
+  const out = {found: false, status: null, connection: null, cells: [], pending: 0,
+               dialogs: [], statusbar: '', kernelName: ''};
+  const bar = document.querySelector('#jp-main-statusbar');
+  out.statusbar = bar ? bar.innerText.replace(/\s+/g, ' ') : '';
+  out.dialogs = [...document.querySelectorAll('.jp-Dialog')]
+      .map(d => d.innerText.replace(/\s+/g, ' ').trim()).filter(t => t);
+  const app = window.jupyterapp;
+  if (!app) return out;
+  let panel = null;
+  for (const w of app.shell.widgets('main')) {
+    if (w.context && w.context.path === path && w.content && w.content.model) { panel = w; }
+  }
+  if (!panel) return out;
+  out.found = true;
+  const ctx = panel.sessionContext;
+  const kernel = ctx.session ? ctx.session.kernel : null;
+  out.status = kernel ? kernel.status : (ctx.isReady ? 'no-kernel' : 'starting');
+  out.connection = kernel ? kernel.connectionStatus : null;
+  out.kernelName = ctx.kernelDisplayName;
+  const cells = panel.content.model.cells;
+  for (let i = 0; i < cells.length; i++) {
+    const c = cells.get(i);
+    if (c.type !== 'code') continue;
+    const src = c.sharedModel.getSource();
+    const errors = [];
+    const outputs = c.outputs.toJSON();
+    for (const o of outputs) {
+      if (o.output_type === 'error') errors.push({ename: o.ename, evalue: o.evalue});
+    }
+    out.cells.push({index: i, blank: src.trim() === '', count: c.executionCount,
+                    errors, head: src.split('\n')[0].slice(0, 80)});
+  }
+  out.pending = [...panel.node.querySelectorAll('.jp-InputPrompt')]
+      .filter(p => p.textContent.includes('*')).length;
+  return out;
+}
+"""
+
+_DEAD_WORDS = ("restarting", "autorestarting", "dead")
+
+
+def _dead_message(state: dict, where: str) -> str | None:
+    """A "the kernel died" message if the state shows it, else None."""
+    dialog = next(
+        (d for d in state["dialogs"] if "Kernel Restarting" in d or "Dead" in d or "died" in d),
+        None,
+    )
+    if state["status"] in _DEAD_WORDS or dialog:
+        return (
+            f"the kernel died {where} (kernel status {state['status']!r}"
+            + (f"; JupyterLab says: {dialog[:200]!r}" if dialog else "")
+            + f"; status bar: {state['statusbar'][:120]!r})"
+        )
+    return None
+
+
+def is_timeout(exc: BaseException) -> bool:
+    """Whether ``exc`` is Playwright's TimeoutError (a wait ran out, nothing else went wrong)."""
+    return type(exc).__name__ == "TimeoutError"
+
+
+def panel_state(page, path: str) -> dict:
+    return page.evaluate(_PANEL_STATE_JS, path)
+
+
+def open_notebook(page, server: JupyterServer, path: str, timeout: float = 60.0) -> None:
+    """Open ``path`` in JupyterLab and wait until its cells are on screen."""
+    try:
+        page.goto(server.lab_url(path), wait_until="domcontentloaded", timeout=timeout * 1000)
+        page.locator(".jp-NotebookPanel .jp-Cell").first.wait_for(timeout=timeout * 1000)
+    except Exception as exc:
+        if server.proc is not None and server.proc.poll() is not None:
+            raise ServerDidNotStart(
+                f"the Jupyter server died while opening {path}:\n{server.log_tail()}"
+            ) from exc
+        raise BrowserTestError(
+            f"JupyterLab did not show the cells of {path} within {timeout:.0f} s "
+            f"({type(exc).__name__}). Server output:\n{server.log_tail(15)}"
+        ) from exc
+
+
+def wait_kernel_ready(page, path: str, timeout: float = 60.0) -> float:
+    """Wait until the notebook's kernel is connected and idle; returns the seconds waited.
+
+    A premature "idle" exists (the execution indicator says idle while the status bar still
+    says "No Kernel | Initializing"), so the kernel must be idle *and* connected *and* the status
+    bar must show "| Idle".
+    """
+    t0 = time.monotonic()
+    deadline = t0 + timeout
+    state = {}
+    while time.monotonic() < deadline:
+        state = panel_state(page, path)
+        dead = _dead_message(state, "while starting") if state.get("found") else None
+        if dead:
+            raise KernelDied(dead)
+        if any("Select Kernel" in d for d in state.get("dialogs", [])):
+            raise BrowserTestError(
+                f"JupyterLab asks to select a kernel for {path}: the notebook's kernelspec is "
+                "not installed in the course environment"
+            )
+        if (
+            state.get("found")
+            and state["status"] == "idle"
+            and state["connection"] == "connected"
+            and "| Idle" in state["statusbar"]
+            and "No Kernel" not in state["statusbar"]
+        ):
+            return time.monotonic() - t0
+        time.sleep(0.1)
+    raise BrowserTestError(
+        f"the kernel of {path} was not ready within {timeout:.0f} s "
+        f"(kernel status {state.get('status')!r}, status bar {state.get('statusbar', '')!r})"
+    )
+
+
+def run_all_cells(page) -> None:
+    """Run > Run All Cells, through the menu, as a student does."""
+    page.locator(".lm-MenuBar-itemLabel", has_text=re.compile(r"^Run$")).click(timeout=10_000)
+    item = page.locator(".lm-Menu-item:visible", has_text=re.compile(r"^Run All Cells"))
+    item.first.click(timeout=10_000)
+
+
+def wait_all_cells_ran(page, path: str, timeout: float, fail_on_error: bool = True) -> dict:
+    """After Run All: wait until the kernel is idle and every code cell has a number.
+
+    Returns the last state. Raises :class:`KernelDied` at once if the kernel dies,
+    :class:`NotebookError` at once if a cell has an error output (unless ``fail_on_error`` is
+    False, in which case the wait ends there too: Run All stops at an error), and
+    :class:`BrowserTestError` if the bound passes.
+    """
+    deadline = time.monotonic() + timeout
+    started = False
+    stable = 0
+    state: dict = {}
+    while time.monotonic() < deadline:
+        state = panel_state(page, path)
+        if not state.get("found"):
+            raise BrowserTestError(f"the notebook {path} is no longer open in JupyterLab")
+        dead = _dead_message(state, "while running the cells")
+        if dead:
+            raise KernelDied(dead)
+        code = [c for c in state["cells"] if not c["blank"]]
+        errors = [(c, e) for c in code for e in c["errors"]]
+        if errors:
+            if fail_on_error:
+                raise NotebookError(
+                    "a cell raised an error: "
+                    + "; ".join(
+                        f"cell {c['index']} ({c['head']!r}): {e['ename']}: {e['evalue']}"
+                        for c, e in errors
+                    )
+                )
+            return state
+        queued = state["pending"] > 0 or any(c["count"] is None for c in code)
+        started = started or queued or state["status"] == "busy"
+        done = (
+            started
+            and not queued
+            and state["status"] == "idle"
+            and all(c["count"] is not None for c in code)
+        )
+        stable = stable + 1 if done else 0
+        if stable >= 2:
+            return state
+        time.sleep(0.2)
+    missing = [c for c in state.get("cells", []) if not c["blank"] and c["count"] is None]
+    raise BrowserTestError(
+        f"Run All did not finish within {timeout:.0f} s: kernel status {state.get('status')!r}, "
+        f"{len(missing)} code cell(s) without an execution count"
+        + (f", first: cell {missing[0]['index']} ({missing[0]['head']!r})" if missing else "")
+        + ("" if started else "; no cell was ever queued (was Run All accepted?)")
+    )
+
+
+# Problems a student sees, read from the DOM of one notebook panel.
+_VISIBLE_PROBLEMS_JS = r"""
+(panel) => {
+  const texts = (sel) => [...panel.querySelectorAll(sel)].map(n => n.innerText || '');
+  return {
+    errorWidgets: [...panel.querySelectorAll('.jupyter-widgets-error-widget')].map(n => {
+      // ipywidgets shows the error's message only after a click on the widget.
+      if (n.classList.contains('icon-error') && n.parentElement) n.parentElement.click();
+      return (n.innerText || '').replace('[Open Browser Console for more detailed log - '
+          + 'Double click to close this message]', '').trim().split('\n')[0];
+    }),
+    fullText: panel.innerText,
+    stderr: texts('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]'),
+    plain: texts('.jp-OutputArea-output[data-mime-type="text/plain"]'),
+    loading: [...panel.querySelectorAll('.jp-OutputArea-output')]
+        .filter(n => (n.innerText || '').trim() === 'Loading widget...').length,
+  };
+}
+"""
+
+
+def visible_problems(page, panel_selector: str = ".jp-NotebookPanel:visible") -> list[str]:
+    """What is wrong on the screen of the notebook panel, one sentence per problem.
+
+    Looks for: "Error displaying widget" text, ipywidgets' error widgets, outputs that show a
+    traceback (error outputs render with the stderr mime type; warnings do not match), and a
+    widget or an ipympl canvas shown as its text repr (``Canvas(...)``), which means the widget
+    frontend or ipympl's frontend is missing.
+    """
+    panel = page.locator(panel_selector).first
+    seen = panel.evaluate(_VISIBLE_PROBLEMS_JS)
+    problems = []
+    count = seen["fullText"].count("Error displaying widget")
+    if count:
+        line = next(x for x in seen["fullText"].splitlines() if "Error displaying widget" in x)
+        problems.append(f'{count} output(s) say "Error displaying widget" ({line.strip()!r})')
+    if seen["errorWidgets"]:
+        problems.append(
+            f"{len(seen['errorWidgets'])} ipywidgets error widget(s) on the page "
+            f"({seen['errorWidgets'][0][:160]!r})"
+        )
+    for text in seen["stderr"]:
+        if TRACEBACK_RE.search(text):
+            last = [x for x in text.strip().splitlines() if x.strip()][-1]
+            problems.append(f"an output shows a traceback ending {last.strip()[:160]!r}")
+    for text in seen["plain"]:
+        match = WIDGET_AS_TEXT_RE.search(text)
+        if match:
+            snippet = text[match.start() : match.start() + 80].replace("\n", " ")
+            kind = "an ipympl figure" if snippet.startswith("Canvas(") else "a widget"
+            problems.append(f"{kind} is shown as text instead of being rendered: {snippet!r}")
+    if seen["loading"]:
+        problems.append(f'{seen["loading"]} output(s) still say "Loading widget..."')
+    return problems
+
+
+_CANVAS_STATE_JS = r"""
+(scope) => {
+  const canvas = scope.querySelector('.jupyter-matplotlib-canvas-div canvas');
+  if (!canvas) {
+    const text = [...scope.querySelectorAll('.jp-OutputArea-output')]
+        .map(n => n.innerText || '').find(t => /(^|\n)Canvas\(/.test(t));
+    return text ? {state: 'text', detail: text.slice(text.indexOf('Canvas('), 120)}
+                : {state: 'missing', detail: 'no .jupyter-matplotlib canvas'};
+  }
+  const r = canvas.getBoundingClientRect();
+  if (canvas.width === 0 || canvas.height === 0 || r.width === 0 || r.height === 0) {
+    return {state: 'blank', detail: `canvas of size ${canvas.width}x${canvas.height}`};
+  }
+  const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+  let opaque = 0; const colours = new Set();
+  for (let i = 0; i < data.length; i += 16) {
+    if (data[i + 3] > 0) { opaque++; if (colours.size < 64)
+      colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]); }
+  }
+  if (opaque === 0 || colours.size < 2) {
+    return {state: 'blank', detail: `${opaque} painted samples, ${colours.size} colour(s)`};
+  }
+  return {state: 'image', detail: `${canvas.width}x${canvas.height} px, ${colours.size}+ colours`};
+}
+"""
+
+
+def canvas_render_state(scope_locator) -> dict:
+    """How the first ipympl figure inside ``scope_locator`` is shown.
+
+    ``{"state": "image"}`` when its canvas is on screen and painted (opaque pixels of more than
+    one colour); ``"blank"`` when the canvas exists but is unpainted; ``"text"`` when the figure is
+    shown as its ``Canvas(...)`` text (ipympl's frontend missing); ``"missing"`` otherwise.
+    """
+    return scope_locator.evaluate(_CANVAS_STATE_JS)
+
+
+def wait_canvas_image(scope_locator, timeout: float = 15.0) -> dict:
+    """Wait until :func:`canvas_render_state` says "image"; fail with the state otherwise."""
+    t0 = time.monotonic()
+    state = canvas_render_state(scope_locator)
+    while state["state"] != "image" and time.monotonic() < t0 + timeout:
+        if state["state"] == "text" or _shows_widget_error(scope_locator):
+            break  # it will not get better
+        time.sleep(0.1)
+        state = canvas_render_state(scope_locator)
+    if state["state"] != "image":
+        hint = f"; {WIDGET_HINT}" if state["state"] in ("text", "missing") else ""
+        problems = visible_problems(scope_locator.page)
+        raise BrowserTestError(
+            f"the ipympl figure is not shown as an image after {time.monotonic() - t0:.0f} s: "
+            f"{state['state']} ({state['detail']})"
+            + (" - the page shows: " + "; ".join(problems) if problems else "")
+            + hint
+        )
+    return state
+
+
+def _shows_widget_error(scope_locator) -> bool:
+    return scope_locator.evaluate(
+        "(n) => !!n.querySelector('.jupyter-widgets-error-widget') || "
+        "(n.innerText || '').includes('Error displaying widget')"
+    )
+
+
+def disable_lab_plugins(server: JupyterServer, plugin_ids: list[str]) -> Path:
+    """Disable JupyterLab plugins for the pages opened from now on (simulates a missing
+    frontend extension); returns the page_config.json written, to be removed afterwards.
+
+    ipympl's plugin is ``matplotlib-jupyter:main`` (not its package name), the widget manager's
+    ``@jupyter-widgets/jupyterlab-manager``.
+    """
+    path = server.scratch / "jupyter-config" / "labconfig" / "page_config.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"disabledExtensions": {pid: True for pid in plugin_ids}}))
+    return path
+
+
+def save_screenshot(locator_or_page, name: str) -> Path:
+    """Screenshot into test-artifacts/browser/ (a locator is scrolled into view first)."""
+    ARTIFACTS_DIR.mkdir(parents=True, exist_ok=True)
+    path = ARTIFACTS_DIR / name
+    locator_or_page.screenshot(path=str(path))
+    return path
+
+
+# --------------------------------------------------------------------------------------------
+# The dice explorer (course_lib.widgets.euler_explorer): its DOM hooks are
+#   .course-euler-explorer            root widget
+#   .course-slider-<i> .noUi-handle   angle i (degrees), aria-valuenow holds the value
+#   .course-matrix td[data-row][data-col]   the nine entries, 4 decimals
+#   a Dropdown (sequence) and a ToggleButtons (frame) inside the root
+#   .jupyter-matplotlib-canvas-div canvas   the figure (the first canvas is the image)
+# --------------------------------------------------------------------------------------------
+
+_EXPLORER_STATE_JS = r"""
+(root) => {
+  const scope = root.querySelector('.course-matrix') ? root
+      : (root.closest('.jp-OutputArea') || root);
+  const sliders = [0, 1, 2].map(i => {
+    const h = root.querySelector(`.course-slider-${i} .noUi-handle`);
+    if (!h) return null;
+    return {now: parseFloat(h.getAttribute('aria-valuenow')),
+            min: parseFloat(h.getAttribute('aria-valuemin')),
+            max: parseFloat(h.getAttribute('aria-valuemax'))};
+  });
+  const select = root.querySelector('select');
+  const option = select && select.selectedIndex >= 0 ? select.options[select.selectedIndex] : null;
+  const active = root.querySelector('.widget-toggle-buttons button.mod-active');
+  const cells = [...scope.querySelectorAll('.course-matrix td[data-row][data-col]')];
+  const matrix = cells.map(td => ({row: +td.dataset.row, col: +td.dataset.col,
+                                   text: td.textContent.trim()}));
+  const lock = scope.querySelector('.course-gimbal-lock');
+  return {
+    sliders,
+    sequence: option ? option.textContent.replace(/\u00a0/g, ' ').trim() : null,
+    frame: active ? (active.textContent.trim() ||
+                     decodeURIComponent(active.dataset.value || '')) : null,
+    matrix,
+    gimbalLock: lock ? {visible: !!(lock.offsetWidth || lock.offsetHeight),
+                        text: lock.innerText.trim()} : null,
+    hasFigure: !!scope.querySelector('.jupyter-matplotlib-canvas-div canvas'),
+  };
+}
+"""
+
+# Watches one slider move: the keydown's time stamp, then on every animation frame whether the
+# matrix readout text and the figure's pixels differ from what they were before the key.
+_WATCH_JS = r"""
+(root) => {
+  const scope = root.querySelector('.jupyter-matplotlib-canvas-div canvas') ? root
+      : (root.closest('.jp-OutputArea') || root);
+  const canvas = scope.querySelector('.jupyter-matplotlib-canvas-div canvas');
+  const matrix = scope.querySelector('.course-matrix');
+  const ctx = canvas.getContext('2d');
+  const pixels = () => new Uint32Array(
+      ctx.getImageData(0, 0, canvas.width, canvas.height).data.buffer);
+  const base = pixels().slice();
+  const baseText = matrix.innerText;
+  const w = {t0: null, tImage: null, tText: null, done: false, frames: 0};
+  window.__courseWatch = w;
+  const start = (e) => { if (w.t0 === null) w.t0 = e.timeStamp; };
+  document.addEventListener('keydown', start, {capture: true, once: true});
+  const differs = () => {
+    const now = pixels();
+    if (now.length !== base.length) return true;
+    for (let i = 0; i < now.length; i++) if (now[i] !== base[i]) return true;
+    return false;
+  };
+  const tick = () => {
+    if (w.done) return;
+    if (w.t0 !== null) {
+      w.frames++;
+      const t = performance.now();
+      if (w.tText === null && matrix.innerText !== baseText) w.tText = t;
+      if (w.tImage === null && differs()) w.tImage = t;
+      if (w.tText !== null && w.tImage !== null) { w.done = true; return; }
+    }
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+}
+"""
+
+
+def first_explorer(page, timeout: float = 30.0):
+    """The first ``.course-euler-explorer`` in the notebook (the dice explorer), once on screen.
+
+    Fails with what the page shows instead (for instance the widget as text) if it does not
+    render within ``timeout``.
+    """
+    root = page.locator(".jp-NotebookPanel:visible .course-euler-explorer").first
+    try:
+        root.wait_for(state="attached", timeout=timeout * 1000)
+        root.scroll_into_view_if_needed(timeout=10_000)
+        root.wait_for(state="visible", timeout=10_000)
+    except Exception as exc:
+        if not is_timeout(exc):
+            raise
+        problems = visible_problems(page)
+        raise BrowserTestError(
+            f"no dice explorer (.course-euler-explorer) was rendered within {timeout:.0f} s"
+            + (": " + "; ".join(problems) if problems else "")
+            + f". {WIDGET_HINT}"
+        ) from exc
+    return root
+
+
+def explorer_state(root) -> dict:
+    """Slider values (degrees), sequence and frame as shown, matrix readout (3x3 floats)."""
+    raw = root.evaluate(_EXPLORER_STATE_JS)
+    if any(s is None for s in raw["sliders"]):
+        missing = [i for i, s in enumerate(raw["sliders"]) if s is None]
+        raise BrowserTestError(f"the explorer has no slider .course-slider-{missing[0]}")
+    if len(raw["matrix"]) != 9:
+        raise BrowserTestError(
+            f"the matrix readout (.course-matrix td[data-row][data-col]) has "
+            f"{len(raw['matrix'])} entries, expected 9"
+        )
+    matrix = [[None] * 3 for _ in range(3)]
+    texts = [[None] * 3 for _ in range(3)]
+    for entry in raw["matrix"]:
+        texts[entry["row"]][entry["col"]] = entry["text"]
+        text = entry["text"].replace("\u2212", "-")
+        try:
+            matrix[entry["row"]][entry["col"]] = float(text)
+        except ValueError as exc:
+            raise BrowserTestError(f"matrix entry {entry} is not a number") from exc
+    raw["matrix"] = matrix
+    raw["matrix_text"] = texts
+    raw["angles"] = [s["now"] for s in raw["sliders"]]
+    return raw
+
+
+def sequence_from_label(label: str | None) -> str:
+    """The Euler sequence named by the dropdown's label ("X-Y-Z", "XYZ", "X-Y-Z (Tait-Bryan)")."""
+    match = re.search(r"\b([XYZ])\W?([XYZ])\W?([XYZ])\b", (label or "").upper())
+    if not match:
+        raise BrowserTestError(f"cannot read an Euler sequence from the dropdown: {label!r}")
+    return "".join(match.groups())
+
+
+def frame_from_label(label: str | None) -> str:
+    """'body' or 'space' from the frame toggle's label (body/moving, space/fixed)."""
+    text = (label or "").lower()
+    if "body" in text or "moving" in text:
+        return "body"
+    if "space" in text or "fixed" in text:
+        return "space"
+    raise BrowserTestError(f"cannot read the frame from the toggle buttons: {label!r}")
+
+
+def move_slider(page, root, index: int, key: str, timeout: float = 2.0) -> dict:
+    """Press ``key`` on slider ``index`` and wait until both readout and image changed.
+
+    Returns ``{"image_ms", "readout_ms", "before", "after"}``: the times from the keydown event
+    to the first animation frame with new figure pixels and with a new matrix text.
+    """
+    handle = root.locator(f".course-slider-{index} .noUi-handle")
+    before = explorer_state(root)
+    root.evaluate(_WATCH_JS)
+    handle.focus()
+    page.keyboard.press(key)
+    try:
+        page.wait_for_function(
+            "() => window.__courseWatch.done", timeout=timeout * 1000, polling=50
+        )
+    except Exception as exc:
+        if not is_timeout(exc):
+            raise
+        watch = page.evaluate("() => { const w = window.__courseWatch; w.done = true; return w; }")
+        if watch["t0"] is None:
+            what = "the key press never reached the page"
+        else:
+            lost = []
+            if watch["tImage"] is None:
+                lost.append("the figure's image")
+            if watch["tText"] is None:
+                lost.append("the matrix readout")
+            what = " and ".join(lost) + " did not change"
+        raise BrowserTestError(
+            f"after {key} on slider {index} (value {before['angles'][index]}), {what} "
+            f"within {timeout:.0f} s"
+        ) from exc
+    watch = page.evaluate("() => window.__courseWatch")
+    after = explorer_state(root)
+    return {
+        "image_ms": watch["tImage"] - watch["t0"],
+        "readout_ms": watch["tText"] - watch["t0"],
+        "before": before,
+        "after": after,
+    }
+
+
+# --------------------------------------------------------------------------------------------
+# Links between notebooks
+# --------------------------------------------------------------------------------------------
+
+_LINK_RE = re.compile(r"\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)|href=[\"']([^\"']+)[\"']")
+
+
+def notebook_links_in_source(path: Path) -> list[str]:
+    """Targets of the links to notebooks in the Markdown cells of the notebook at ``path``."""
+    targets = []
+    for cell in json.loads(Path(path).read_text())["cells"]:
+        if cell["cell_type"] != "markdown":
+            continue
+        source = cell["source"]
+        text = "".join(source) if isinstance(source, list) else source
+        for match in _LINK_RE.finditer(text):
+            target = match.group(1) or match.group(2)
+            if re.match(r"^[a-z][a-z0-9+.-]*:", target, re.IGNORECASE):
+                continue  # http:, https:, mailto:
+            if target.split("#")[0].split("?")[0].endswith(".ipynb"):
+                targets.append(target)
+    return targets
+
+
+def notebook_links_on_page(page, at_least: int, timeout: float = 30.0) -> list[dict]:
+    """The rendered links to notebooks (``{"href", "text"}``), once at least ``at_least`` show."""
+    selector = ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-MarkdownOutput a[href]"
+    script = (
+        "([sel, n]) => [...document.querySelectorAll(sel)]"
+        ".filter(a => a.getAttribute('href').includes('.ipynb')).length >= n"
+    )
+    try:
+        page.wait_for_function(script, arg=[selector, at_least], timeout=timeout * 1000)
+    except Exception as exc:
+        if not is_timeout(exc):
+            raise
+        raise BrowserTestError(
+            f"fewer than {at_least} rendered links to notebooks after {timeout:.0f} s "
+            "(are the Markdown cells rendered?)"
+        ) from exc
+    links = page.locator(selector).evaluate_all(
+        "as => as.filter(a => a.href.startsWith(location.origin))"
+        ".map(a => ({href: a.getAttribute('href'), text: a.innerText.trim()}))"
+    )
+    return [link for link in links if ".ipynb" in link["href"]]
+
+
+def _loose_anchor(text: str) -> str:
+    return re.sub(r"[^0-9a-z]+", "", text.lower())
+
+
+def heading_ids(path: Path) -> set[str]:
+    """Loose forms of the anchors of a notebook's Markdown headings.
+
+    JupyterLab's anchor is the heading's rendered text with spaces turned into '-'. As the
+    rendered text of a heading with Markdown or math differs from its source, the comparison is
+    loose: lower case, letters and digits only (use :func:`anchor_matches`).
+    """
+    ids = set()
+    for cell in json.loads(Path(path).read_text())["cells"]:
+        if cell["cell_type"] != "markdown":
+            continue
+        source = cell["source"]
+        text = "".join(source) if isinstance(source, list) else source
+        for match in re.finditer(r"^#{1,6}\s+(.+?)\s*#*\s*$", text, re.MULTILINE):
+            ids.add(_loose_anchor(match.group(1)))
+        for match in re.finditer(r"<h[1-6][^>]*\bid=[\"']([^\"']+)", text):
+            ids.add(_loose_anchor(match.group(1)))
+    return ids
+
+
+def anchor_matches(fragment: str, path: Path) -> bool:
+    """Whether ``#fragment`` names a heading of the notebook at ``path`` (loosely)."""
+    return _loose_anchor(fragment) in heading_ids(path)
+
+
+def server_path_of_link(href: str, server: JupyterServer, notebook: str) -> str:
+    """The root_dir-relative path that a rendered link in ``notebook`` points to."""
+    path = urllib.parse.unquote(urllib.parse.urlsplit(href).path)
+    for prefix in ("/files/", "/lab/tree/", "/tree/", "/notebooks/", "/edit/"):
+        if path.startswith(prefix):
+            return path[len(prefix) :]
+    base = Path(notebook).parent
+    return os.path.normpath(str(base / path))

@@ -1,0 +1,270 @@
+"""What a student sees in JupyterLab: widgets render, the figure paints, the slider turns the dice.
+
+nbval runs only the kernel. These tests drive headless Chromium on a private JupyterLab server
+(see ``jupyter_harness``) and check the screen:
+
+* the Euler-angle notebook runs to the end with no error output, no "Error displaying widget",
+  and its ipympl figure painted as an image, not shown as ``Canvas(...)`` text;
+* a key press on a slider of the dice explorer changes the figure within 2 s and the matrix
+  readout to what ``course_lib.matrix_from_euler`` gives for the new angle; the median latency
+  from key press to new image over 10 presses is printed in the terminal summary;
+* every link to a notebook in ``00_start_here`` resolves;
+* the detectors themselves fire on a notebook that shows the failures students meet, and a dead
+  kernel ends the wait at once.
+
+Screenshots go to ``test-artifacts/browser/``.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+import urllib.parse
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fixture_notebooks import BROKEN_OUTPUTS, EXPLORER_FIXTURE, KERNEL_DIES
+from jupyter_harness import (
+    REPO_ROOT,
+    BrowserTestError,
+    KernelDied,
+    anchor_matches,
+    canvas_render_state,
+    disable_lab_plugins,
+    explorer_state,
+    first_explorer,
+    frame_from_label,
+    move_slider,
+    notebook_links_in_source,
+    notebook_links_on_page,
+    open_notebook,
+    run_all_cells,
+    save_screenshot,
+    sequence_from_label,
+    server_path_of_link,
+    visible_problems,
+    wait_all_cells_ran,
+    wait_canvas_image,
+    wait_kernel_ready,
+)
+
+pytestmark = [pytest.mark.browser, pytest.mark.slow]
+
+EULER_NOTEBOOK = "notebooks/06_euler_angles.ipynb"
+START_NOTEBOOK = "notebooks/00_start_here.ipynb"
+LATENCY_TARGET_MS = 150.0
+MOVES = 10
+# The readout shows 4 decimals: it may differ from the exact entry by half a unit in the last one.
+READOUT_TOL = 0.5e-4 + 1e-9
+
+
+def expected_matrix(angles_deg, sequence_label, frame_label) -> np.ndarray:
+    """What the library gives for the angles, sequence and frame shown on the screen."""
+    import course_lib
+
+    return course_lib.matrix_from_euler(
+        np.radians(angles_deg), sequence_from_label(sequence_label), frame_from_label(frame_label)
+    )
+
+
+def assert_readout_matches_library(state: dict, when: str) -> None:
+    expected = expected_matrix(state["angles"], state["sequence"], state["frame"])
+    shown = np.array(state["matrix"], dtype=float)
+    worst = np.max(np.abs(shown - expected))
+    assert worst <= READOUT_TOL, (
+        f"{when}: the matrix readout {state['matrix_text']} does not match "
+        f"course_lib.matrix_from_euler({state['angles']} deg, {state['sequence']!r}, "
+        f"{state['frame']!r}) = {np.round(expected, 4).tolist()} (largest difference {worst:.2g})"
+    )
+
+
+def require_notebook(path: str) -> None:
+    if not (REPO_ROOT / path).is_file():
+        pytest.fail(
+            f"{path} does not exist in the repository yet: the browser test needs it "
+            "(it is never skipped for a missing notebook)"
+        )
+
+
+def run_notebook(page, server, path: str, run_timeout: float) -> None:
+    open_notebook(page, server, path)
+    wait_kernel_ready(page, path, timeout=60)
+    run_all_cells(page)
+    wait_all_cells_ran(page, path, timeout=run_timeout)
+
+
+def check_dice_explorer(page, server, path: str, run_timeout: float, report: list, tag: str):
+    """Run ``path``, check the screen, move a slider of its first dice explorer 10 times."""
+    t0 = time.monotonic()
+    run_notebook(page, server, path, run_timeout)
+    ran_s = time.monotonic() - t0
+
+    root = first_explorer(page)
+    wait_canvas_image(root, timeout=15)
+    problems = visible_problems(page)
+    assert not problems, f"{path} after Run All: " + "; ".join(problems)
+
+    state = explorer_state(root)
+    assert_readout_matches_library(state, f"{path} before any move")
+    before_shot = save_screenshot(root, f"{tag}-explorer-before.png")
+
+    # Slider 0 (the first angle), one step at a time, away from the nearer end of its range.
+    slider = state["sliders"][0]
+    key = "ArrowRight" if slider["now"] + MOVES <= slider["max"] else "ArrowLeft"
+    image_ms, readout_ms = [], []
+    for move in range(MOVES):
+        result = move_slider(page, root, 0, key, timeout=2.0)
+        before, after = result["before"], result["after"]
+        assert after["angles"][0] != before["angles"][0], (
+            f"move {move + 1}: {key} did not change slider 0 (still {before['angles'][0]})"
+        )
+        assert after["angles"][1:] == before["angles"][1:], "another slider moved too"
+        assert after["matrix_text"] != before["matrix_text"], (
+            f"move {move + 1}: the matrix readout did not change"
+        )
+        assert_readout_matches_library(after, f"{path}, move {move + 1} ({key})")
+        image_ms.append(result["image_ms"])
+        readout_ms.append(result["readout_ms"])
+
+    after_shot = save_screenshot(root, f"{tag}-explorer-after.png")
+    problems = visible_problems(page)
+    assert not problems, f"{path} after the slider moves: " + "; ".join(problems)
+
+    median = statistics.median(image_ms)
+    verdict = "met" if median <= LATENCY_TARGET_MS else "NOT met"
+    report.append(
+        f"{tag}: slider input -> updated figure image: median {median:.0f} ms over {MOVES} "
+        f"key presses (min {min(image_ms):.0f}, max {max(image_ms):.0f}; target <= "
+        f"{LATENCY_TARGET_MS:.0f} ms: {verdict}); -> matrix readout: median "
+        f"{statistics.median(readout_ms):.0f} ms; Run All took {ran_s:.1f} s"
+    )
+    report.append(f"{tag}: screenshots {before_shot} and {after_shot.name}")
+
+
+# ----------------------------------------------------------------------------------------------
+# The course notebooks
+# ----------------------------------------------------------------------------------------------
+
+
+def test_euler_notebook_runs_and_its_slider_turns_the_dice(
+    lab_page, jupyter_server, browser_report
+):
+    require_notebook(EULER_NOTEBOOK)
+    check_dice_explorer(
+        lab_page,
+        jupyter_server,
+        EULER_NOTEBOOK,
+        run_timeout=120,
+        report=browser_report,
+        tag="06_euler_angles",
+    )
+
+
+def test_start_here_links_to_notebooks_resolve(lab_page, jupyter_server, browser_report):
+    require_notebook(START_NOTEBOOK)
+    expected = notebook_links_in_source(REPO_ROOT / START_NOTEBOOK)
+    assert expected, f"{START_NOTEBOOK} links to no notebook"
+
+    open_notebook(lab_page, jupyter_server, START_NOTEBOOK)
+    links = notebook_links_on_page(lab_page, len(expected))
+    broken = []
+    for link in links:
+        path = server_path_of_link(link["href"], jupyter_server, START_NOTEBOOK)
+        exists, kind = jupyter_server.contents_exists(path)
+        if not exists or kind != "notebook":
+            broken.append(f"{link['text']!r} -> {path} ({kind})")
+            continue
+        fragment = urllib.parse.unquote(urllib.parse.urlsplit(link["href"]).fragment)
+        if fragment and not anchor_matches(fragment, jupyter_server.root / path):
+            broken.append(f"{link['text']!r} -> {path}#{fragment} (no such heading)")
+    assert not broken, f"{START_NOTEBOOK}: links to notebooks that do not resolve: " + "; ".join(
+        broken
+    )
+    shot = save_screenshot(lab_page, "00_start_here.png")
+
+    # A click on the first link opens that notebook in a JupyterLab tab, as for a student.
+    first = links[0]
+    target = Path(server_path_of_link(first["href"], jupyter_server, START_NOTEBOOK)).name
+    lab_page.locator(".jp-MarkdownOutput a", has_text=first["text"]).first.click()
+    tab = lab_page.locator(".lm-DockPanel-tabBar .lm-TabBar-tabLabel", has_text=target)
+    try:
+        tab.first.wait_for(timeout=20_000)
+    except Exception as exc:
+        raise BrowserTestError(
+            f"a click on the link {first['text']!r} did not open {target}"
+        ) from exc
+    browser_report.append(
+        f"00_start_here: {len(links)} link(s) to notebooks, all resolve, a click opens "
+        f"{target}; screenshot {shot}"
+    )
+
+
+# ----------------------------------------------------------------------------------------------
+# The harness on its own fixtures (so that a failure above can be told from a harness failure)
+# ----------------------------------------------------------------------------------------------
+
+
+def test_harness_on_a_fixture_explorer(lab_page, jupyter_server, browser_report):
+    check_dice_explorer(
+        lab_page,
+        jupyter_server,
+        EXPLORER_FIXTURE,
+        run_timeout=60,
+        report=browser_report,
+        tag="fixture",
+    )
+
+
+def test_detectors_fire_on_the_failures_students_meet(lab_page, jupyter_server):
+    open_notebook(lab_page, jupyter_server, BROKEN_OUTPUTS)
+    wait_kernel_ready(lab_page, BROKEN_OUTPUTS, timeout=60)
+    run_all_cells(lab_page)
+    state = wait_all_cells_ran(lab_page, BROKEN_OUTPUTS, timeout=60, fail_on_error=False)
+    assert any(e["ename"] == "ValueError" for c in state["cells"] for e in c["errors"])
+    lab_page.locator("text=Error displaying widget").first.wait_for(timeout=10_000)
+
+    problems = visible_problems(lab_page)
+    text = " | ".join(problems)
+    assert "Error displaying widget" in text, text
+    assert "an ipympl figure is shown as text" in text, text
+    assert "traceback ending 'ValueError: deliberate error" in text, text
+    assert "warning" not in text, f"a warning was taken for a problem: {text}"
+    panel = lab_page.locator(".jp-NotebookPanel:visible").first
+    assert canvas_render_state(panel)["state"] == "text"
+    with pytest.raises(BrowserTestError, match="not shown as an image.*text"):
+        wait_canvas_image(panel, timeout=2)
+    with pytest.raises(BrowserTestError, match="no dice explorer"):
+        first_explorer(lab_page, timeout=1)
+
+
+def test_a_dead_kernel_fails_the_wait_at_once(lab_page, jupyter_server):
+    open_notebook(lab_page, jupyter_server, KERNEL_DIES)
+    wait_kernel_ready(lab_page, KERNEL_DIES, timeout=60)
+    run_all_cells(lab_page)
+    t0 = time.monotonic()
+    with pytest.raises(KernelDied, match="the kernel died"):
+        wait_all_cells_ran(lab_page, KERNEL_DIES, timeout=60)
+    assert time.monotonic() - t0 < 30
+
+
+@pytest.mark.parametrize(
+    ("plugin", "expected"),
+    [
+        ("matplotlib-jupyter:main", "Failed to load model class 'MPLCanvasModel'"),
+        ("@jupyter-widgets/jupyterlab-manager", "a widget is shown as text"),
+    ],
+    ids=["ipympl-frontend-missing", "widget-manager-missing"],
+)
+def test_a_missing_widget_frontend_fails_with_a_clear_message(
+    lab_page, jupyter_server, plugin, expected
+):
+    config = disable_lab_plugins(jupyter_server, [plugin])
+    try:
+        with pytest.raises(BrowserTestError, match="widget frontend seems missing") as failure:
+            run_notebook(lab_page, jupyter_server, EXPLORER_FIXTURE, run_timeout=60)
+            root = first_explorer(lab_page, timeout=5)
+            wait_canvas_image(root, timeout=10)
+    finally:
+        config.unlink()
+    assert expected in str(failure.value)
