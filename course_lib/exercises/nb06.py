@@ -1,0 +1,240 @@
+"""Exercises of notebook 06 (Euler angles): the body X-Y-Z matrix, its inverse, Example 2, Z-Y-Z.
+
+* ``06-1``: write ``xyz_matrix(t1, t2, t3)``, the body-fixed X-Y-Z matrix Rx(t1) Ry(t2) Rz(t3).
+* ``06-2``: write ``xyz_inverse(R)``, the lecture's "+" root of the X-Y-Z inverse (radians).
+* ``06-3``: bind ``theta2_deg`` to the middle X-Y-Z angle of Example 2, in degrees (-47.8663).
+* ``06-4``: write ``zyz_inverse(R)``, the "+" root of the Z-Y-Z inverse (theta2 in [0, pi]).
+"""
+
+import warnings
+
+import numpy as np
+
+import course_lib
+
+from . import (
+    Failed,
+    call_with,
+    describe_call,
+    exercise,
+    expect_close,
+    expect_matrix,
+    random_angles,
+    random_rotations,
+)
+
+#: The lecture's numerical examples (radians).
+LECTURE_XYZ = np.radians([60.0, 45.0, -75.0])
+LECTURE_ZYZ = np.radians([30.0, 60.0, 90.0])
+
+#: Example 2 as printed on the slide (4 decimals).
+EXAMPLE2_SLIDE = np.array(
+    [[0.1667, -0.6498, -0.7416], [0.9832, 0.1667, 0.0749], [0.0749, -0.7416, 0.6667]]
+)
+
+#: The slide's nine entries of body X-Y-Z (T16), for the hints.
+_XYZ_ENTRIES = (
+    ("c2 c3", "-c2 s3", "s2"),
+    ("s1 s2 c3 + c1 s3", "-s1 s2 s3 + c1 c3", "-s1 c2"),
+    ("-c1 s2 c3 + s1 s3", "c1 s2 s3 + s1 c3", "c1 c2"),
+)
+
+
+def _example2():
+    """The exact Example 2 matrix: 90 degrees about (-1, -1, 2)."""
+    return course_lib.matrix_from_axis_angle((-1.0, -1.0, 2.0), np.pi / 2)
+
+
+def _wrap(a):
+    """Angles mapped to (-pi, pi]."""
+    a = np.asarray(a, dtype=float)
+    w = np.mod(a + np.pi, 2 * np.pi) - np.pi
+    return np.where(w <= -np.pi, w + 2 * np.pi, w)
+
+
+def _same_angles(got, expected, tol=1e-7):
+    """True when two angle triples agree modulo 2 pi."""
+    return bool(np.all(np.abs(_wrap(np.asarray(got) - np.asarray(expected))) < tol))
+
+
+def _regular_rotations(n, sequence, margin):
+    """n seeded random rotations at least ``margin`` away from gimbal lock of ``sequence``."""
+    out = []
+    while len(out) < n:
+        for R in random_rotations(4 * n):
+            if sequence == "XYZ" and abs(R[0, 2]) < 1 - margin:
+                out.append(R)
+            elif sequence == "ZYZ" and abs(R[2, 2]) < 1 - margin:
+                out.append(R)
+            if len(out) == n:
+                break
+    return np.array(out)
+
+
+# --------------------------------------------------------------------------------------------
+# 06-1
+
+
+def _xyz_hint(index, got, expected):
+    i, j = index
+    return (
+        f"the slide's r{i + 1}{j + 1} is {_XYZ_ENTRIES[i][j]}, with c_i = cos(t_i), "
+        "s_i = sin(t_i); R = Rx(t1) Ry(t2) Rz(t3)"
+    )
+
+
+@exercise("06-1", "xyz_matrix", points=2, title="the body-fixed X-Y-Z matrix")
+def check_xyz_matrix(answer):
+    cases = [tuple(LECTURE_XYZ)] + [tuple(random_angles(3)) for _ in range(5)]
+    for t in cases:
+        got = call_with(answer, *t)
+        what = describe_call("xyz_matrix", *t)
+        expected = course_lib.matrix_from_euler(t, "XYZ", "body")
+        try:
+            arr = np.asarray(got, dtype=float)
+        except (TypeError, ValueError):
+            arr = None
+        if arr is not None and arr.shape == (3, 3) and not np.allclose(arr, expected):
+            if np.allclose(arr, course_lib.matrix_from_euler(t, "XYZ", "space")):
+                raise Failed(
+                    f"{what} is Rz(t3) Ry(t2) Rx(t1), the space-fixed X-Y-Z matrix. Rotations "
+                    "about the moving (body) axes post-multiply: R = Rx(t1) Ry(t2) Rz(t3)"
+                )
+            if np.allclose(arr, course_lib.matrix_from_euler(np.radians(t), "XYZ", "body")):
+                raise Failed(
+                    f"{what}: the angles are already in radians - do not convert them with "
+                    "np.radians (or math.radians)"
+                )
+        expect_matrix(got, expected, what, hint_fn=_xyz_hint)
+    return "xyz_matrix is Rx(t1) Ry(t2) Rz(t3), the lecture's nine entries"
+
+
+# --------------------------------------------------------------------------------------------
+# 06-2
+
+
+def _diagnose_inverse(got, R, sequence, what):
+    """Failed with a specific hint when an inverse answer is one of the typical mistakes."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", course_lib.GimbalLockWarning)
+        plus, minus = course_lib.euler_from_matrix(R, sequence, both=True)
+    if _same_angles(got, plus):
+        return
+    middle = "[-90°, 90°]" if sequence == "XYZ" else "[0°, 180°]"
+    root = "+sqrt(r11² + r12²)" if sequence == "XYZ" else "+sqrt(r31² + r32²)"
+    if _same_angles(got, minus):
+        raise Failed(
+            f"{what} is the second solution (theta2 outside {middle}); the exercise asks for "
+            f"the '+' root, theta2 computed with {root}"
+        )
+    if _same_angles(np.radians(got), plus):
+        raise Failed(f"{what} looks like degrees; return radians (np.arctan2 gives radians)")
+    got = np.asarray(got, dtype=float)
+    if sequence == "XYZ":
+        if _same_angles(got * [-1, 1, 1], plus):
+            raise Failed(
+                f"{what}: theta1 has the wrong sign. theta1 = atan2(-r23/c2, r33/c2): the "
+                "minus sign on r23 is on the slide, even if the narration drops it (erratum E15)"
+            )
+        if _same_angles(got * [1, 1, -1], plus):
+            raise Failed(f"{what}: theta3 has the wrong sign. theta3 = atan2(-r12/c2, r11/c2)")
+        if _same_angles(got[::-1], plus):
+            raise Failed(f"{what}: theta1 and theta3 are swapped (theta1 is the rotation about X)")
+    else:
+        if _same_angles(got * [1, 1, -1], plus) or _same_angles(got * [-1, 1, 1], plus):
+            raise Failed(
+                f"{what}: theta1 or theta3 has the wrong sign. theta1 = atan2(r23/s2, r13/s2), "
+                "theta3 = atan2(r32/s2, -r31/s2) (note the minus sign on r31)"
+            )
+        if _same_angles(got[::-1], plus):
+            raise Failed(f"{what}: theta1 and theta3 are swapped")
+        zxz = course_lib.euler_from_matrix(R, "ZXZ")
+        if _same_angles(got, zxz):
+            raise Failed(
+                f"{what} are the Z-X-Z angles of R (the spinning top); the exercise asks for "
+                "Z-Y-Z: theta1 = atan2(r23/s2, r13/s2), theta3 = atan2(r32/s2, -r31/s2)"
+            )
+
+
+def _check_inverse(answer, name, sequence, cases):
+    for label, R in cases:
+        got = call_with(answer, R)
+        what = f"{name}({label})"
+        expected = course_lib.euler_from_matrix(R, sequence)
+        arr = expect_close(got, expected, what, atol=1e300)  # shape, NaN, None, type only
+        _diagnose_inverse(arr, R, sequence, what)
+        if not _same_angles(arr, expected):
+            expect_close(arr, expected, what, atol=1e-7)
+
+
+@exercise("06-2", "xyz_inverse", points=3, title="X-Y-Z angles from R, the '+' root")
+def check_xyz_inverse(answer):
+    lecture = course_lib.matrix_from_euler(LECTURE_XYZ, "XYZ")
+    cases = [("R of (60°, 45°, -75°)", lecture), ("Example 2", _example2())]
+    cases += [
+        (f"random R no. {n + 1}", R) for n, R in enumerate(_regular_rotations(6, "XYZ", 1e-2))
+    ]
+    _check_inverse(answer, "xyz_inverse", "XYZ", cases)
+    return "xyz_inverse returns the '+' root; the other one is (t1 + pi, pi - t2, t3 + pi)"
+
+
+# --------------------------------------------------------------------------------------------
+# 06-3
+
+
+@exercise("06-3", "theta2_deg", points=1, title="theta2 of Example 2 (X-Y-Z), in degrees")
+def check_theta2_deg(answer):
+    plus, minus = np.degrees(course_lib.euler_from_matrix(_example2(), "XYZ", both=True))
+    zyz = np.degrees(course_lib.euler_from_matrix(_example2(), "ZYZ"))
+    try:
+        value = float(np.asarray(answer, dtype=float))
+    except (TypeError, ValueError):
+        value = None
+    if value is not None:
+        from_slide = np.degrees(course_lib.euler_from_matrix(EXAMPLE2_SLIDE, "XYZ"))[1]
+        if abs(value + plus[1]) < 1e-3:
+            raise Failed(
+                f"theta2_deg = {value:.4f} has the wrong sign: sin(theta2) = r13 = "
+                f"{_example2()[0, 2]:.4f} is negative, so theta2 is negative"
+            )
+        if abs(value - minus[1]) < 1e-3:
+            raise Failed(
+                f"theta2_deg = {value:.4f} is theta2 of the second solution; the '+' root has "
+                "theta2 in [-90°, 90°]"
+            )
+        if abs(value - zyz[1]) < 1e-3:
+            raise Failed(
+                f"theta2_deg = {value:.4f} is the Z-Y-Z theta2 (acos(2/3)); the exercise asks "
+                "for body X-Y-Z, where sin(theta2) = r13"
+            )
+        if abs(value - from_slide) < 1e-3 and abs(value - plus[1]) > 6e-5:
+            raise Failed(
+                f"theta2_deg = {value:.4f} comes from the slide's 4-decimal numbers; use the "
+                "exact matrix matrix_from_axis_angle((-1, -1, 2), np.pi / 2)"
+            )
+    expect_close(
+        answer,
+        plus[1],
+        "theta2_deg",
+        atol=6e-5,
+        rtol=0,
+        hint_fn=lambda *_: (
+            "theta2 = atan2(r13, +sqrt(r11² + r12²)) of the exact Example 2 matrix, in degrees"
+        ),
+    )
+    return f"theta2 = {plus[1]:.4f}° = -asin((2 + sqrt 6)/6)"
+
+
+# --------------------------------------------------------------------------------------------
+# 06-4
+
+
+@exercise("06-4", "zyz_inverse", points=3, title="Z-Y-Z angles from R, the '+' root")
+def check_zyz_inverse(answer):
+    lecture = course_lib.matrix_from_euler(LECTURE_ZYZ, "ZYZ")
+    cases = [("R of (30°, 60°, 90°)", lecture), ("Example 2", _example2())]
+    cases += [
+        (f"random R no. {n + 1}", R) for n, R in enumerate(_regular_rotations(6, "ZYZ", 1e-2))
+    ]
+    _check_inverse(answer, "zyz_inverse", "ZYZ", cases)
+    return "zyz_inverse returns the '+' root; the other one is (t1 + pi, -t2, t3 + pi)"
