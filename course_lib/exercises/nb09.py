@@ -1,0 +1,185 @@
+r"""Exercises of notebook 09 (quaternions).
+
+* ``09-1``: ``qmul(p, q)``, the Hamilton product
+  :math:`PQ = (p_0q_0 - \mathbf p\cdot\mathbf q,\ p_0\mathbf q + q_0\mathbf p +
+  \mathbf p\times\mathbf q)`.
+* ``09-2``: ``rotate(q, v)``, the vector part of :math:`Q\,(0, \mathbf v)\,\bar Q`.
+* ``09-3``: ``angle_deg``, the rotation angle in degrees of the Example 2 quaternion
+  (0.70711, −0.28868, −0.28868, 0.57735): 90° (erratum E23: the angle is
+  :math:`2\arccos q_0`).
+* ``09-4``: ``q_zyz``, the quaternion of body-fixed Z-Y-Z (30°, 60°, 90°) as a product of three
+  quaternions: :math:`(\sqrt3/4, 1/4, \sqrt3/4, 3/4)`.
+"""
+
+import math
+
+import numpy as np
+
+import course_lib
+
+from . import Failed, call_with, describe_call, exercise, expect_close, rng
+
+EXAMPLE2_Q = np.array(
+    [1 / math.sqrt(2), -1 / (2 * math.sqrt(3)), -1 / (2 * math.sqrt(3)), 1 / math.sqrt(3)]
+)
+_I, _J, _K = np.eye(4)[1], np.eye(4)[2], np.eye(4)[3]
+_ONE = np.eye(4)[0]
+
+
+def _vector(got, size):
+    try:
+        arr = np.asarray(got, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    return arr if arr.shape == (size,) else None
+
+
+def _same(a, b, atol=1e-9):
+    return a is not None and bool(np.allclose(a, b, atol=atol, rtol=0.0))
+
+
+def _unit(x):
+    x = np.asarray(x, dtype=float)
+    return x / np.linalg.norm(x, axis=-1, keepdims=True)
+
+
+# --------------------------------------------------------------------------------------------
+# 09-1
+
+
+def _product_variants(p, q):
+    p0, pv, q0, qv = p[0], p[1:], q[0], q[1:]
+    return {
+        "cross": np.concatenate([[p0 * q0 - pv @ qv], p0 * qv + q0 * pv - np.cross(pv, qv)]),
+        "dot": np.concatenate([[p0 * q0 + pv @ qv], p0 * qv + q0 * pv + np.cross(pv, qv)]),
+        "nocross": np.concatenate([[p0 * q0 - pv @ qv], p0 * qv + q0 * pv]),
+        "swap": np.concatenate([[p0 * q0 - pv @ qv], p0 * pv + q0 * qv + np.cross(pv, qv)]),
+    }
+
+
+_PRODUCT_HINTS = {
+    "cross": "the cross product has the wrong sign: the vector part is p0 q + q0 p + p x q "
+    "(you computed Q P, or q x p); with it ij = k and ji = -k",
+    "dot": "the scalar part is p0 q0 - p.q (minus the dot product): i i = -1",
+    "nocross": "the vector part misses the cross product p x q (without it ij would be 0, not k)",
+    "swap": "in the vector part the scalars multiply the other quaternion's vector: p0 q + q0 p",
+}
+
+
+@exercise("09-1", "qmul", points=2, title="the Hamilton product of two quaternions")
+def check_qmul(answer):
+    g = rng()
+    cases = [(_I, _J), (_J, _I), (_I, _I), (_J, _K), (_K, _I), (_ONE, _K)]
+    cases += [(g.normal(size=4), g.normal(size=4)) for _ in range(5)]
+    names = {tuple(_I): "i", tuple(_J): "j", tuple(_K): "k", tuple(_ONE): "1"}
+    for p, q in cases:
+        got = call_with(answer, p, q)
+        expected = course_lib.quaternion_multiply(p, q)
+        label = (names.get(tuple(p)), names.get(tuple(q)))
+        what = f"qmul({label[0]}, {label[1]})" if None not in label else describe_call("qmul", p, q)
+        arr = _vector(got, 4)
+        if _same(arr, expected):
+            continue
+        for key, variant in _product_variants(p, q).items():
+            if _same(arr, variant):
+                raise Failed(
+                    f"{what}: {_PRODUCT_HINTS[key]}\n  expected: {np.round(expected, 4)}\n"
+                    f"  got:      {np.round(arr, 4)}"
+                )
+        expect_close(got, expected, what, atol=1e-9)
+    return "qmul is the Hamilton product: ij = k, ji = -k, i^2 = -1"
+
+
+# --------------------------------------------------------------------------------------------
+# 09-2
+
+
+@exercise("09-2", "rotate", points=2, title="rotate a vector with Q p Q-bar")
+def check_rotate(answer):
+    g = rng()
+    z90 = np.array([math.cos(math.pi / 4), 0.0, 0.0, math.sin(math.pi / 4)])
+    cases = [(z90, np.array([1.0, 0.0, 0.0])), (EXAMPLE2_Q, np.array([1.0, 0.0, 0.0]))]
+    cases += [(_unit(g.normal(size=4)), g.normal(size=3)) for _ in range(5)]
+    for q, v in cases:
+        got = call_with(answer, q, v)
+        what = describe_call("rotate", q, v)
+        expected = course_lib.quaternion_rotate(q, v)
+        arr = _vector(got, 3)
+        if _same(arr, expected):
+            continue
+        if _vector(got, 4) is not None and _same(np.asarray(got, dtype=float)[1:], expected):
+            raise Failed(
+                f"{what} returned the whole quaternion Q p Q-bar (4 numbers); its scalar part "
+                "is 0 - return only the vector part, [1:]"
+            )
+        if _same(arr, v):
+            raise Failed(
+                f"{what} returned v unchanged: Q Q-bar p = p for a unit Q (erratum E22); the "
+                "vector goes in the middle, Q p Q-bar"
+            )
+        inverse = course_lib.quaternion_rotate(course_lib.quaternion_conjugate(q), v)
+        if _same(arr, inverse):
+            raise Failed(
+                f"{what}: this is Q-bar p Q, the inverse rotation (by -phi); use Q p Q-bar"
+            )
+        expect_close(got, expected, what, atol=1e-9)
+    return "rotate(q, v) = vector part of Q (0, v) Q-bar = R(eps = q) v"
+
+
+# --------------------------------------------------------------------------------------------
+# 09-3
+
+
+@exercise("09-3", "angle_deg", points=1, title="the rotation angle of Example 2's quaternion")
+def check_angle_deg(answer):
+    expected = 90.0
+    try:
+        value = float(answer)
+    except (TypeError, ValueError):
+        value = None
+    if value is not None:
+        if math.isclose(value, 45.0, abs_tol=1e-2):
+            raise Failed(
+                "angle_deg = 45: acos(q0) is half the angle; q0 = cos(phi/2), so the rotation is "
+                "by phi = 2 acos(q0) (erratum E23)"
+            )
+        if math.isclose(value, math.pi / 2, abs_tol=1e-3):
+            raise Failed("angle_deg = 1.5708 is in radians; np.degrees converts to degrees")
+        if math.isclose(value, 180.0, abs_tol=1e-2):
+            raise Failed("angle_deg = 180: the angle is 2 acos(q0), not 4 acos(q0) or 2 acos(0)")
+    expect_close(answer, expected, "angle_deg", atol=1e-3, rtol=0.0)
+    return "90°: Example 2 is a quarter turn about (-1, -1, 2)/sqrt(6)"
+
+
+# --------------------------------------------------------------------------------------------
+# 09-4
+
+
+def _simple_q(axis, deg):
+    k = np.eye(3)["XYZ".index(axis)]
+    return course_lib.euler_parameters_from_axis_angle(k, math.radians(deg))
+
+
+@exercise("09-4", "q_zyz", points=2, title="body Z-Y-Z (30°, 60°, 90°) as a quaternion product")
+def check_q_zyz(answer):
+    qa, qb, qc = _simple_q("Z", 30), _simple_q("Y", 60), _simple_q("Z", 90)
+    mul = course_lib.quaternion_multiply
+    expected = mul(mul(qa, qb), qc)  # (sqrt3/4, 1/4, sqrt3/4, 3/4)
+    arr = _vector(answer, 4)
+    if arr is not None and not _same(arr, expected, 1e-4):
+        if _same(arr, mul(mul(qc, qb), qa), 1e-4):
+            raise Failed(
+                "q_zyz is Q_z(90°) Q_y(60°) Q_z(30°), the space-fixed order; body-fixed "
+                "rotations multiply on the right, like the matrices: Q = Q_z(30°) Q_y(60°) "
+                "Q_z(90°)"
+            )
+        if _same(arr, -expected, 1e-4):
+            raise Failed("q_zyz is -Q: the same rotation, but the course picks q0 >= 0")
+        full = [
+            np.concatenate([[math.cos(math.radians(d))], np.eye(3)[i] * math.sin(math.radians(d))])
+            for i, d in ((2, 30), (1, 60), (2, 90))
+        ]
+        if _same(arr, mul(mul(full[0], full[1]), full[2]), 1e-4):
+            raise Failed("q_zyz: each factor must use the half angle, Q = (cos(t/2), k sin(t/2))")
+    expect_close(answer, expected, "q_zyz", atol=1e-4, rtol=0.0)
+    return "q_zyz = (sqrt3/4, 1/4, sqrt3/4, 3/4) = (0.4330, 0.2500, 0.4330, 0.7500)"
