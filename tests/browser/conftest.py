@@ -85,21 +85,13 @@ def scratch_dir(chromium_executable):
         pytest.fail("the browser test left processes behind (now killed):\n" + "\n".join(leftovers))
 
 
-def _explorer_exists() -> bool:
-    try:
-        widgets = importlib.import_module("course_lib.widgets")
-    except Exception:  # noqa: BLE001 - any failure means "not usable yet"
-        return False
-    return hasattr(widgets, "euler_explorer")
-
-
 @pytest.fixture(scope="session")
 def jupyter_server(scratch_dir):
     """JupyterLab on 127.0.0.1 (random port and token), root_dir holding copies of notebooks/."""
     server = JupyterServer(scratch_dir)
     server.root.mkdir(parents=True, exist_ok=True)
     copy_course_notebooks(REPO_ROOT / "notebooks", server.root)
-    write_fixture_notebooks(server.root, stand_in=not _explorer_exists())
+    write_fixture_notebooks(server.root)
     atexit.register(server.stop)
     try:
         server.start(timeout=60)
@@ -138,6 +130,13 @@ def lab_page(browser_context, jupyter_server, request):
         except Exception:  # noqa: BLE001 - the failure itself is what matters
             pass
     page.close()
+    rc = jupyter_server.proc.poll() if jupyter_server.proc else None
+    if rc is not None:
+        _REPORT.append(
+            f"the Jupyter server exited with code {rc} during {request.node.name}; its log: "
+            f"{ARTIFACTS_DIR / 'jupyter-server.log'}"
+        )
+        pytest.fail(f"the Jupyter server exited with code {rc}:\n{jupyter_server.log_tail()}")
     jupyter_server.shutdown_kernels()
 
 

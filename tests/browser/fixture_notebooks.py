@@ -26,64 +26,6 @@ _EXPLORER_CELLS = [
     "ex = euler_explorer()\nex",
 ]
 
-# Used only while course_lib.widgets.euler_explorer does not exist: the same DOM hooks, built
-# from plain ipywidgets and an ipympl figure of a cube.
-_STAND_IN_CELLS = [
-    "%matplotlib widget",
-    """\
-import ipywidgets as w
-import matplotlib.pyplot as plt
-import numpy as np
-from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-
-def _rot(axis, t):
-    c, s = np.cos(t), np.sin(t)
-    return {"X": np.array([[1, 0, 0], [0, c, -s], [0, s, c]]),
-            "Y": np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]]),
-            "Z": np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])}[axis]
-
-def _matrix(deg, seq, frame):
-    seq = seq.replace("-", "")
-    mats = [_rot(a, np.radians(d)) for a, d in zip(seq, deg)]
-    if frame == "space":
-        mats = mats[::-1]
-    return mats[0] @ mats[1] @ mats[2]
-
-corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * 0.5
-faces = [[0, 1, 3, 2], [4, 5, 7, 6], [0, 1, 5, 4], [2, 3, 7, 6], [0, 2, 6, 4], [1, 3, 7, 5]]
-with plt.ioff():
-    fig = plt.figure(figsize=(4, 4))
-    ax = fig.add_subplot(projection="3d")
-ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1))
-pc = Poly3DCollection([corners[f] for f in faces], facecolors=plt.cm.tab10(range(6)))
-ax.add_collection3d(pc)
-fig.canvas.header_visible = False
-sliders = [w.IntSlider(0, min=-180, max=180, step=1, description=f"t{i + 1}") for i in range(3)]
-for i, s in enumerate(sliders):
-    s.add_class("course-slider")
-    s.add_class(f"course-slider-{i}")
-seq = w.Dropdown(options=["X-Y-Z", "Z-Y-Z"], value="X-Y-Z")
-frame = w.ToggleButtons(options=["body", "space"])
-html = w.HTML()
-html.add_class("course-matrix")
-
-def update(*_):
-    R = _matrix([s.value for s in sliders], seq.value, frame.value)
-    rows = "".join("<tr>" + "".join(f'<td data-row="{i}" data-col="{j}">{R[i, j]:.4f}</td>'
-                   for j in range(3)) + "</tr>" for i in range(3))
-    html.value = f"<table>{rows}</table>"
-    pc.set_verts([(corners @ R.T)[f] for f in faces])
-    fig.canvas.draw_idle()
-
-for s in (*sliders, seq, frame):
-    s.observe(update, names="value")
-update()
-root = w.VBox([seq, frame, *sliders, html, fig.canvas])
-root.add_class("course-explorer")
-root.add_class("course-euler-explorer")
-root""",
-]
-
 _BROKEN_CELLS = [
     # What ipympl's figure looks like when its frontend is missing.
     "display({'text/plain': 'Canvas(toolbar=Toolbar(toolitems=[(\"Home\", \"Reset original "
@@ -91,6 +33,10 @@ _BROKEN_CELLS = [
     # A widget view whose model the frontend does not know.
     "display({'application/vnd.jupyter.widget-view+json': {'model_id': 'f' * 32, "
     "'version_major': 2, 'version_minor': 0}, 'text/plain': 'VBox()'}, raw=True)",
+    # An explorer's error area after an exception in a slider callback.
+    "import ipywidgets\nbox = ipywidgets.HTML('<pre>Error in the explorer update:\\n"
+    "Traceback (most recent call last):\\nZeroDivisionError: division by zero</pre>')\n"
+    "box.add_class('course-error')\nbox",
     "import warnings\nwarnings.warn('only a warning, not a problem')",
     "raise ValueError('deliberate error for the detector test')",
 ]
@@ -124,15 +70,12 @@ def _notebook(sources: list[str]) -> dict:
     }
 
 
-def write_fixture_notebooks(root: Path, stand_in: bool = False) -> None:
-    """Write the three fixture notebooks under ``root/fixtures``.
-
-    ``stand_in=True`` builds the explorer fixture from plain widgets with the same DOM hooks.
-    """
+def write_fixture_notebooks(root: Path) -> None:
+    """Write the three fixture notebooks under ``root/fixtures``."""
     folder = Path(root) / "fixtures"
     folder.mkdir(parents=True, exist_ok=True)
     for name, cells in (
-        (EXPLORER_FIXTURE, _STAND_IN_CELLS if stand_in else _EXPLORER_CELLS),
+        (EXPLORER_FIXTURE, _EXPLORER_CELLS),
         (BROKEN_OUTPUTS, _BROKEN_CELLS),
         (KERNEL_DIES, _KERNEL_DIES_CELLS),
     ):

@@ -458,6 +458,22 @@ def is_timeout(exc: BaseException) -> bool:
     return type(exc).__name__ == "TimeoutError"
 
 
+def kernel_trouble(page) -> str | None:
+    """A sentence if JupyterLab shows a dying or dead kernel (dialog or status bar), else None."""
+    seen = page.evaluate(
+        "() => ({dialogs: [...document.querySelectorAll('.jp-Dialog')]"
+        ".map(d => d.innerText.replace(/\\s+/g, ' ').trim()),"
+        " bar: (document.querySelector('#jp-main-statusbar') || {}).innerText || ''})"
+    )
+    for dialog in seen["dialogs"]:
+        if "Kernel Restarting" in dialog or "Dead" in dialog or "died" in dialog:
+            return f"the kernel died; JupyterLab says: {dialog[:200]!r}"
+    bar = " ".join(seen["bar"].split())
+    if re.search(r"\| (Restarting|Dead|Unknown)\b", bar):
+        return f"the kernel died; status bar: {bar[:120]!r}"
+    return None
+
+
 def panel_state(page, path: str) -> dict:
     return page.evaluate(_PANEL_STATE_JS, path)
 
@@ -575,7 +591,7 @@ def wait_all_cells_ran(page, path: str, timeout: float, fail_on_error: bool = Tr
 # Problems a student sees, read from the DOM of one notebook panel.
 _VISIBLE_PROBLEMS_JS = r"""
 (panel) => {
-  const texts = (sel) => [...panel.querySelectorAll(sel)].map(n => n.innerText || '');
+  const texts = (sel) => [...panel.querySelectorAll(sel)].map(n => n.textContent || '');
   return {
     errorWidgets: [...panel.querySelectorAll('.jupyter-widgets-error-widget')].map(n => {
       // ipywidgets shows the error's message only after a click on the widget.
@@ -583,11 +599,12 @@ _VISIBLE_PROBLEMS_JS = r"""
       return (n.innerText || '').replace('[Open Browser Console for more detailed log - '
           + 'Double click to close this message]', '').trim().split('\n')[0];
     }),
-    fullText: panel.innerText,
+    fullText: panel.textContent,
     stderr: texts('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]'),
     plain: texts('.jp-OutputArea-output[data-mime-type="text/plain"]'),
+    courseErrors: texts('.course-error').map(t => t.trim()).filter(t => t),
     loading: [...panel.querySelectorAll('.jp-OutputArea-output')]
-        .filter(n => (n.innerText || '').trim() === 'Loading widget...').length,
+        .filter(n => (n.textContent || '').trim() === 'Loading widget...').length,
   };
 }
 """
@@ -597,9 +614,10 @@ def visible_problems(page, panel_selector: str = ".jp-NotebookPanel:visible") ->
     """What is wrong on the screen of the notebook panel, one sentence per problem.
 
     Looks for: "Error displaying widget" text, ipywidgets' error widgets, outputs that show a
-    traceback (error outputs render with the stderr mime type; warnings do not match), and a
-    widget or an ipympl canvas shown as its text repr (``Canvas(...)``), which means the widget
-    frontend or ipympl's frontend is missing.
+    traceback (error outputs render with the stderr mime type; warnings do not match), an
+    explorer's error area (``.course-error``, where course_lib's explorers show an exception of
+    a slider callback), and a widget or an ipympl canvas shown as its text repr
+    (``Canvas(...)``), which means the widget frontend or ipympl's frontend is missing.
     """
     panel = page.locator(panel_selector).first
     seen = panel.evaluate(_VISIBLE_PROBLEMS_JS)
@@ -623,6 +641,9 @@ def visible_problems(page, panel_selector: str = ".jp-NotebookPanel:visible") ->
             snippet = text[match.start() : match.start() + 80].replace("\n", " ")
             kind = "an ipympl figure" if snippet.startswith("Canvas(") else "a widget"
             problems.append(f"{kind} is shown as text instead of being rendered: {snippet!r}")
+    for text in seen["courseErrors"]:
+        last = [x for x in text.splitlines() if x.strip()][-1]
+        problems.append(f"an explorer shows an error in its update: {last.strip()[:160]!r}")
     if seen["loading"]:
         problems.append(f'{seen["loading"]} output(s) still say "Loading widget..."')
     return problems
@@ -633,7 +654,7 @@ _CANVAS_STATE_JS = r"""
   const canvas = scope.querySelector('.jupyter-matplotlib-canvas-div canvas');
   if (!canvas) {
     const text = [...scope.querySelectorAll('.jp-OutputArea-output')]
-        .map(n => n.innerText || '').find(t => /(^|\n)Canvas\(/.test(t));
+        .map(n => n.textContent || '').find(t => /(^|\n)Canvas\(/.test(t));
     return text ? {state: 'text', detail: text.slice(text.indexOf('Canvas('), 120)}
                 : {state: 'missing', detail: 'no .jupyter-matplotlib canvas'};
   }
@@ -689,7 +710,7 @@ def wait_canvas_image(scope_locator, timeout: float = 15.0) -> dict:
 def _shows_widget_error(scope_locator) -> bool:
     return scope_locator.evaluate(
         "(n) => !!n.querySelector('.jupyter-widgets-error-widget') || "
-        "(n.innerText || '').includes('Error displaying widget')"
+        "(n.textContent || '').includes('Error displaying widget')"
     )
 
 
@@ -734,9 +755,10 @@ _EXPLORER_STATE_JS = r"""
             min: parseFloat(h.getAttribute('aria-valuemin')),
             max: parseFloat(h.getAttribute('aria-valuemax'))};
   });
-  const select = root.querySelector('select');
+  const select = root.querySelector('.course-sequence select') || root.querySelector('select');
   const option = select && select.selectedIndex >= 0 ? select.options[select.selectedIndex] : null;
-  const active = root.querySelector('.widget-toggle-buttons button.mod-active');
+  const active = root.querySelector('.course-frame button.mod-active')
+      || root.querySelector('.widget-toggle-buttons button.mod-active');
   const cells = [...scope.querySelectorAll('.course-matrix td[data-row][data-col]')];
   const matrix = cells.map(td => ({row: +td.dataset.row, col: +td.dataset.col,
                                    text: td.textContent.trim()}));
@@ -766,7 +788,7 @@ _WATCH_JS = r"""
   const pixels = () => new Uint32Array(
       ctx.getImageData(0, 0, canvas.width, canvas.height).data.buffer);
   const base = pixels().slice();
-  const baseText = matrix.innerText;
+  const baseText = matrix.textContent;
   const w = {t0: null, tImage: null, tText: null, done: false, frames: 0};
   window.__courseWatch = w;
   const start = (e) => { if (w.t0 === null) w.t0 = e.timeStamp; };
@@ -782,7 +804,7 @@ _WATCH_JS = r"""
     if (w.t0 !== null) {
       w.frames++;
       const t = performance.now();
-      if (w.tText === null && matrix.innerText !== baseText) w.tText = t;
+      if (w.tText === null && matrix.textContent !== baseText) w.tText = t;
       if (w.tImage === null && differs()) w.tImage = t;
       if (w.tText !== null && w.tImage !== null) { w.done = true; return; }
     }
@@ -807,7 +829,19 @@ def first_explorer(page, timeout: float = 30.0):
     except Exception as exc:
         if not is_timeout(exc):
             raise
+        trouble = kernel_trouble(page)
+        if trouble:
+            raise KernelDied(f"no dice explorer was rendered: {trouble}") from exc
         problems = visible_problems(page)
+        counts = page.locator(".jp-NotebookPanel:visible").first.evaluate(
+            "(p) => ({widgets: p.querySelectorAll('.jupyter-widgets').length,"
+            " images: p.querySelectorAll('.jp-OutputArea-output .jp-RenderedImage img').length})"
+        )
+        if counts["widgets"] == 0:
+            problems.append(
+                "the page shows no widget at all"
+                + (f" ({counts['images']} static picture(s) instead)" if counts["images"] else "")
+            )
         raise BrowserTestError(
             f"no dice explorer (.course-euler-explorer) was rendered within {timeout:.0f} s"
             + (": " + "; ".join(problems) if problems else "")
@@ -878,6 +912,9 @@ def move_slider(page, root, index: int, key: str, timeout: float = 2.0) -> dict:
     except Exception as exc:
         if not is_timeout(exc):
             raise
+        trouble = kernel_trouble(page)
+        if trouble:
+            raise KernelDied(f"after {key} on slider {index}: {trouble}") from exc
         watch = page.evaluate("() => { const w = window.__courseWatch; w.done = true; return w; }")
         if watch["t0"] is None:
             what = "the key press never reached the page"

@@ -35,6 +35,7 @@ from jupyter_harness import (
     explorer_state,
     first_explorer,
     frame_from_label,
+    kernel_trouble,
     move_slider,
     notebook_links_in_source,
     notebook_links_on_page,
@@ -137,7 +138,7 @@ def check_dice_explorer(page, server, path: str, run_timeout: float, report: lis
         f"{tag}: slider input -> updated figure image: median {median:.0f} ms over {MOVES} "
         f"key presses (min {min(image_ms):.0f}, max {max(image_ms):.0f}; target <= "
         f"{LATENCY_TARGET_MS:.0f} ms: {verdict}); -> matrix readout: median "
-        f"{statistics.median(readout_ms):.0f} ms; Run All took {ran_s:.1f} s"
+        f"{statistics.median(readout_ms):.0f} ms; open + Run All took {ran_s:.1f} s"
     )
     report.append(f"{tag}: screenshots {before_shot} and {after_shot.name}")
 
@@ -229,6 +230,7 @@ def test_detectors_fire_on_the_failures_students_meet(lab_page, jupyter_server):
     assert "Error displaying widget" in text, text
     assert "an ipympl figure is shown as text" in text, text
     assert "traceback ending 'ValueError: deliberate error" in text, text
+    assert "an explorer shows an error in its update: 'ZeroDivisionError" in text, text
     assert "warning" not in text, f"a warning was taken for a problem: {text}"
     panel = lab_page.locator(".jp-NotebookPanel:visible").first
     assert canvas_render_state(panel)["state"] == "text"
@@ -246,13 +248,14 @@ def test_a_dead_kernel_fails_the_wait_at_once(lab_page, jupyter_server):
     with pytest.raises(KernelDied, match="the kernel died"):
         wait_all_cells_ran(lab_page, KERNEL_DIES, timeout=60)
     assert time.monotonic() - t0 < 30
+    assert "the kernel died" in (kernel_trouble(lab_page) or "")
 
 
 @pytest.mark.parametrize(
     ("plugin", "expected"),
     [
         ("matplotlib-jupyter:main", "Failed to load model class 'MPLCanvasModel'"),
-        ("@jupyter-widgets/jupyterlab-manager", "a widget is shown as text"),
+        ("@jupyter-widgets/jupyterlab-manager", "the page shows no widget at all"),
     ],
     ids=["ipympl-frontend-missing", "widget-manager-missing"],
 )
