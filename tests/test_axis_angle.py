@@ -4,7 +4,7 @@ formula (T10), the (k, phi) matrix (T11), simple rotations as (k, phi) (T12), Ex
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 from course_lib import (
@@ -96,15 +96,15 @@ def test_matrix_from_axis_angle_matches_scipy_from_rotvec(rng, scipy_rotation):
 
 
 def test_matrix_from_axis_angle_normalises_the_axis():
-    np.testing.assert_allclose(
-        matrix_from_axis_angle([0.0, 0.0, 5.0], 0.3), rot_z(0.3), atol=1e-16
-    )
+    np.testing.assert_allclose(matrix_from_axis_angle([0.0, 0.0, 5.0], 0.3), rot_z(0.3), atol=1e-16)
     np.testing.assert_allclose(
         matrix_from_axis_angle([-1, -1, 2], np.pi / 2), EXAMPLE2_EXACT, atol=1e-15
     )
 
 
-@pytest.mark.parametrize(("axis", "rot"), [((1, 0, 0), rot_x), ((0, 1, 0), rot_y), ((0, 0, 1), rot_z)])
+@pytest.mark.parametrize(
+    ("axis", "rot"), [((1, 0, 0), rot_x), ((0, 1, 0), rot_y), ((0, 0, 1), rot_z)]
+)
 @pytest.mark.parametrize("phi", [0.0, 0.5, -2.0, np.pi])
 def test_simple_rotations_are_the_k_phi_matrix_about_a_unit_axis(axis, rot, phi):
     """T12: R(X, phi) = R(e1, phi) and so on."""
@@ -136,12 +136,11 @@ def test_matrix_from_axis_angle_batch_dimensions_and_broadcasting(rng):
 def test_rotate_vector_is_rodrigues_formula(rng):
     k, phi = unit_vectors(rng, 1)[0], 0.77
     Q = np.array([0.3, -1.2, 2.0])
-    expected = (
-        Q * np.cos(phi) + np.cross(k, Q) * np.sin(phi) + (1 - np.cos(phi)) * (k @ Q) * k
-    )
+    expected = Q * np.cos(phi) + np.cross(k, Q) * np.sin(phi) + (1 - np.cos(phi)) * (k @ Q) * k
     np.testing.assert_allclose(rotate_vector(Q, k, phi), expected, atol=1e-15)
-    np.testing.assert_allclose(rotate_vector(Q, k, phi), matrix_from_axis_angle(k, phi) @ Q,
-                               atol=1e-15)
+    np.testing.assert_allclose(
+        rotate_vector(Q, k, phi), matrix_from_axis_angle(k, phi) @ Q, atol=1e-15
+    )
 
 
 def test_rotate_vector_first_column_from_e1_is_the_lecture_expression(rng):
@@ -234,6 +233,7 @@ def test_axis_angle_round_trip_recovers_k_and_phi(k, phi):
     assert fro(matrix_from_axis_angle(k2, phi2), R) < 1e-14
 
 
+@example(k=np.array([0.0, 0.0, 1.0]), phi=1.2226787473378099e-162)
 @given(k=unit_axis, phi=st.floats(-20, 20))
 def test_axis_angle_round_trip_reproduces_the_matrix_for_any_angle(k, phi):
     R = matrix_from_axis_angle(k, phi)
@@ -241,6 +241,16 @@ def test_axis_angle_round_trip_reproduces_the_matrix_for_any_angle(k, phi):
     assert 0 <= phi2 <= np.pi
     assert np.linalg.norm(k2) == pytest.approx(1.0, abs=1e-15)
     assert fro(matrix_from_axis_angle(k2, phi2), R) < 1e-13
+
+
+@pytest.mark.parametrize("phi", [1e-150, 1e-160, 1.2226787473378099e-162, 1e-200, 5e-324])
+@pytest.mark.parametrize("axis", [(0, 0, 1), (1, 0, 0), (0, 1, 1)])
+def test_axis_is_a_unit_vector_even_for_tiny_angles(axis, phi):
+    """(r32 - r23, ...) is ~1e-160 here; squaring it underflows to subnormal numbers, so the norm
+    of the axis must not be taken as the square root of a sum of squares."""
+    k, phi2 = axis_angle_from_matrix(matrix_from_axis_angle(axis, phi))
+    assert np.linalg.norm(k) == pytest.approx(1.0, abs=1e-15)
+    assert 0 <= phi2 <= 1.01 * phi
 
 
 def test_axis_angle_of_the_identity_is_zero_angle_with_a_unit_axis():
@@ -290,8 +300,9 @@ def test_example_1_inverse_recovers_z_and_45_degrees():
     k, phi = axis_angle_from_matrix(rot_z(np.radians(45)))
     np.testing.assert_allclose(k, [0, 0, 1], atol=1e-15)
     assert np.degrees(phi) == pytest.approx(45.0, abs=1e-12)
-    np.testing.assert_allclose(matrix_from_axis_angle([0, 0, 1], np.pi / 4), rot_z(np.pi / 4),
-                               atol=1e-16)
+    np.testing.assert_allclose(
+        matrix_from_axis_angle([0, 0, 1], np.pi / 4), rot_z(np.pi / 4), atol=1e-16
+    )
 
 
 def test_example_2_exact_matrix_is_90_degrees_about_minus_1_minus_1_2():

@@ -166,8 +166,9 @@ def test_direction_cosines_names_the_bad_argument():
 
 def test_random_rotations_are_orthonormal_with_det_one(random_rotations):
     R = random_rotations[:1000]
-    np.testing.assert_allclose(R @ np.swapaxes(R, -1, -2), np.broadcast_to(np.eye(3), R.shape),
-                               atol=1e-15)
+    np.testing.assert_allclose(
+        R @ np.swapaxes(R, -1, -2), np.broadcast_to(np.eye(3), R.shape), atol=1e-15
+    )
     assert np.all(is_rotation_matrix(R))
     np.testing.assert_allclose(np.linalg.det(R), 1.0, atol=1e-14)
 
