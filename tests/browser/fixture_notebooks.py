@@ -38,25 +38,30 @@ _BROKEN_CELLS = [
     "Traceback (most recent call last):\\nZeroDivisionError: division by zero</pre>')\n"
     "box.add_class('course-error')\nbox",
     "import warnings\nwarnings.warn('only a warning, not a problem')",
+    # A cell meant to raise: JupyterLab goes on after it, its traceback is not a problem.
+    ("raise KeyError('expected error')", ["raises-exception"]),
     "raise ValueError('deliberate error for the detector test')",
 ]
 
 _KERNEL_DIES_CELLS = ["import os\nos._exit(1)"]
 
 
-def _notebook(sources: list[str]) -> dict:
+def _cell(i: int, source) -> dict:
+    """A code cell from a source string or a (source, tags) pair."""
+    source, tags = (source, None) if isinstance(source, str) else source
     return {
-        "cells": [
-            {
-                "cell_type": "code",
-                "execution_count": None,
-                "id": f"cell-{i}",
-                "metadata": {},
-                "outputs": [],
-                "source": source,
-            }
-            for i, source in enumerate(sources)
-        ],
+        "cell_type": "code",
+        "execution_count": None,
+        "id": f"cell-{i}",
+        "metadata": {"tags": tags} if tags else {},
+        "outputs": [],
+        "source": source,
+    }
+
+
+def _notebook(sources: list) -> dict:
+    return {
+        "cells": [_cell(i, source) for i, source in enumerate(sources)],
         "metadata": {
             "kernelspec": {
                 "display_name": "Python 3 (ipykernel)",

@@ -426,8 +426,10 @@ _PANEL_STATE_JS = r"""
     for (const o of outputs) {
       if (o.output_type === 'error') errors.push({ename: o.ename, evalue: o.evalue});
     }
+    const tags = (typeof c.getMetadata === 'function' ? c.getMetadata('tags') : null) || [];
+    const expectsError = tags.includes('raises-exception') || /NBVAL_RAISES_EXCEPTION/.test(src);
     out.cells.push({index: i, blank: src.trim() === '', count: c.executionCount,
-                    errors, head: src.split('\n')[0].slice(0, 80)});
+                    errors, expectsError, head: src.split('\n')[0].slice(0, 80)});
   }
   out.pending = [...panel.node.querySelectorAll('.jp-InputPrompt')]
       .filter(p => p.textContent.includes('*')).length;
@@ -542,7 +544,9 @@ def wait_all_cells_ran(page, path: str, timeout: float, fail_on_error: bool = Tr
     Returns the last state. Raises :class:`KernelDied` at once if the kernel dies,
     :class:`NotebookError` at once if a cell has an error output (unless ``fail_on_error`` is
     False, in which case the wait ends there too: Run All stops at an error), and
-    :class:`BrowserTestError` if the bound passes.
+    :class:`BrowserTestError` if the bound passes. A cell that is meant to raise (tag
+    ``raises-exception`` or the comment ``# NBVAL_RAISES_EXCEPTION``, the conventions of
+    JupyterLab and nbval) may show its error; JupyterLab's Run All goes on after it.
     """
     deadline = time.monotonic() + timeout
     started = False
@@ -556,7 +560,7 @@ def wait_all_cells_ran(page, path: str, timeout: float, fail_on_error: bool = Tr
         if dead:
             raise KernelDied(dead)
         code = [c for c in state["cells"] if not c["blank"]]
-        errors = [(c, e) for c in code for e in c["errors"]]
+        errors = [(c, e) for c in code if not c["expectsError"] for e in c["errors"]]
         if errors:
             if fail_on_error:
                 raise NotebookError(
@@ -590,27 +594,33 @@ def wait_all_cells_ran(page, path: str, timeout: float, fail_on_error: bool = Tr
 
 # Problems a student sees, read from the DOM of one notebook panel.
 _VISIBLE_PROBLEMS_JS = r"""
-(panel) => {
-  const texts = (sel) => [...panel.querySelectorAll(sel)].map(n => n.textContent || '');
+(panel, skip) => {
+  // Outputs of the cells in `skip` (model indices: cells meant to raise) do not count.
+  const cells = [...panel.querySelectorAll('.jp-Cell')];
+  const counted = (n) => { const c = n.closest('.jp-Cell');
+                           return !c || !skip.includes(cells.indexOf(c)); };
+  const nodes = (sel) => [...panel.querySelectorAll(sel)].filter(counted);
+  const texts = (sel) => nodes(sel).map(n => n.textContent || '');
   return {
-    errorWidgets: [...panel.querySelectorAll('.jupyter-widgets-error-widget')].map(n => {
+    errorWidgets: nodes('.jupyter-widgets-error-widget').map(n => {
       // ipywidgets shows the error's message only after a click on the widget.
       if (n.classList.contains('icon-error') && n.parentElement) n.parentElement.click();
       return (n.innerText || '').replace('[Open Browser Console for more detailed log - '
           + 'Double click to close this message]', '').trim().split('\n')[0];
     }),
-    fullText: panel.textContent,
+    fullText: texts('.jp-OutputArea-output').join('\n'),
     stderr: texts('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]'),
     plain: texts('.jp-OutputArea-output[data-mime-type="text/plain"]'),
     courseErrors: texts('.course-error').map(t => t.trim()).filter(t => t),
-    loading: [...panel.querySelectorAll('.jp-OutputArea-output')]
-        .filter(n => (n.textContent || '').trim() === 'Loading widget...').length,
+    loading: texts('.jp-OutputArea-output').filter(t => t.trim() === 'Loading widget...').length,
   };
 }
 """
 
 
-def visible_problems(page, panel_selector: str = ".jp-NotebookPanel:visible") -> list[str]:
+def visible_problems(
+    page, panel_selector: str = ".jp-NotebookPanel:visible", skip_cells=()
+) -> list[str]:
     """What is wrong on the screen of the notebook panel, one sentence per problem.
 
     Looks for: "Error displaying widget" text, ipywidgets' error widgets, outputs that show a
@@ -618,9 +628,11 @@ def visible_problems(page, panel_selector: str = ".jp-NotebookPanel:visible") ->
     explorer's error area (``.course-error``, where course_lib's explorers show an exception of
     a slider callback), and a widget or an ipympl canvas shown as its text repr
     (``Canvas(...)``), which means the widget frontend or ipympl's frontend is missing.
+    ``skip_cells`` are model indices of cells whose outputs are not looked at (cells meant to
+    raise, see :func:`wait_all_cells_ran`).
     """
     panel = page.locator(panel_selector).first
-    seen = panel.evaluate(_VISIBLE_PROBLEMS_JS)
+    seen = panel.evaluate(_VISIBLE_PROBLEMS_JS, list(skip_cells))
     problems = []
     count = seen["fullText"].count("Error displaying widget")
     if count:

@@ -69,8 +69,13 @@ def expected_matrix(angles_deg, sequence_label, frame_label) -> np.ndarray:
     )
 
 
+def _shown(state: dict):
+    """(angles in degrees, sequence label, frame label) as the explorer shows them."""
+    return state["angles"], state["sequence"], state["frame"]
+
+
 def assert_readout_matches_library(state: dict, when: str) -> None:
-    expected = expected_matrix(state["angles"], state["sequence"], state["frame"])
+    expected = expected_matrix(*_shown(state))
     shown = np.array(state["matrix"], dtype=float)
     worst = np.max(np.abs(shown - expected))
     assert worst <= READOUT_TOL, (
@@ -88,26 +93,43 @@ def require_notebook(path: str) -> None:
         )
 
 
-def run_notebook(page, server, path: str, run_timeout: float) -> None:
+def assert_gimbal_mark_matches_library(state: dict, when: str) -> None:
+    import course_lib
+
+    mark = state["gimbalLock"]
+    assert mark is not None, f"{when}: the explorer has no gimbal-lock mark (.course-gimbal-lock)"
+    seq, frame = sequence_from_label(state["sequence"]), frame_from_label(state["frame"])
+    locked = bool(course_lib.is_gimbal_lock(expected_matrix(*_shown(state)), seq, frame))
+    shown = bool(mark["visible"] and mark["text"])
+    assert shown == locked, (
+        f"{when}: the gimbal-lock mark is {'on' if shown else 'off'} ({mark['text']!r}) but "
+        f"course_lib.is_gimbal_lock says {locked} for {state['angles']} deg {seq} {frame}"
+    )
+
+
+def run_notebook(page, server, path: str, run_timeout: float) -> list[int]:
+    """Open, Run All, wait; returns the indices of the cells meant to raise."""
     open_notebook(page, server, path)
     wait_kernel_ready(page, path, timeout=60)
     run_all_cells(page)
-    wait_all_cells_ran(page, path, timeout=run_timeout)
+    state = wait_all_cells_ran(page, path, timeout=run_timeout)
+    return [c["index"] for c in state["cells"] if c["expectsError"]]
 
 
 def check_dice_explorer(page, server, path: str, run_timeout: float, report: list, tag: str):
     """Run ``path``, check the screen, move a slider of its first dice explorer 10 times."""
     t0 = time.monotonic()
-    run_notebook(page, server, path, run_timeout)
+    meant_to_raise = run_notebook(page, server, path, run_timeout)
     ran_s = time.monotonic() - t0
 
     root = first_explorer(page)
     wait_canvas_image(root, timeout=15)
-    problems = visible_problems(page)
+    problems = visible_problems(page, skip_cells=meant_to_raise)
     assert not problems, f"{path} after Run All: " + "; ".join(problems)
 
     state = explorer_state(root)
     assert_readout_matches_library(state, f"{path} before any move")
+    assert_gimbal_mark_matches_library(state, f"{path} before any move")
     before_shot = save_screenshot(root, f"{tag}-explorer-before.png")
 
     # Slider 0 (the first angle), one step at a time, away from the nearer end of its range.
@@ -125,11 +147,12 @@ def check_dice_explorer(page, server, path: str, run_timeout: float, report: lis
             f"move {move + 1}: the matrix readout did not change"
         )
         assert_readout_matches_library(after, f"{path}, move {move + 1} ({key})")
+        assert_gimbal_mark_matches_library(after, f"{path}, move {move + 1} ({key})")
         image_ms.append(result["image_ms"])
         readout_ms.append(result["readout_ms"])
 
     after_shot = save_screenshot(root, f"{tag}-explorer-after.png")
-    problems = visible_problems(page)
+    problems = visible_problems(page, skip_cells=meant_to_raise)
     assert not problems, f"{path} after the slider moves: " + "; ".join(problems)
 
     median = statistics.median(image_ms)
@@ -225,8 +248,12 @@ def test_detectors_fire_on_the_failures_students_meet(lab_page, jupyter_server):
     assert any(e["ename"] == "ValueError" for c in state["cells"] for e in c["errors"])
     lab_page.locator("text=Error displaying widget").first.wait_for(timeout=10_000)
 
-    problems = visible_problems(lab_page)
+    meant_to_raise = [c["index"] for c in state["cells"] if c["expectsError"]]
+    assert len(meant_to_raise) == 1
+    assert "KeyError" in " ".join(visible_problems(lab_page))
+    problems = visible_problems(lab_page, skip_cells=meant_to_raise)
     text = " | ".join(problems)
+    assert "KeyError" not in text, text
     assert "Error displaying widget" in text, text
     assert "an ipympl figure is shown as text" in text, text
     assert "traceback ending 'ValueError: deliberate error" in text, text
