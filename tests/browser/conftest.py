@@ -35,7 +35,12 @@ _REPORT: list[str] = []
 
 def _skip_or_fail(reason: str) -> None:
     if os.environ.get("CI") == "true":
-        pytest.fail(f"{reason} -- under CI (CI=true) a skipped browser test is a failure")
+        pytest.fail(
+            reason.replace(
+                "browser test skipped: ",
+                "browser test failed (under CI, CI=true, a skip is a failure): ",
+            )
+        )
     if reason not in _REPORT:
         _REPORT.append(reason)
     pytest.skip(reason)
