@@ -1,0 +1,262 @@
+"""The exercise registry: ``exercise`` (decorator), ``get``, ``all_exercises``, ``run_test``.
+
+Private module; the public names are re-exported by :mod:`course_lib.exercises`.
+"""
+
+from __future__ import annotations
+
+import contextvars
+import importlib
+import pkgutil
+import re
+import traceback
+import zlib
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+#: Statuses a check can end with inside one process (the grader adds "timeout" and "missing").
+PASSED, FAILED, ERROR = "passed", "failed", "error"
+
+_ID_RE = re.compile(r"^(\d\d)-[0-9A-Za-z][0-9A-Za-z_.]*$")
+_MODULE_RE = re.compile(r"^nb\d\d$")
+
+_REGISTRY: dict[str, Exercise] = {}
+_IMPORTED: set[str] = set()
+
+
+class Failed(Exception):
+    """Raised by a test function when the student's answer is wrong.
+
+    The message is shown to the student as it is: say what was expected, what came back and
+    give a hint, e.g. ``Failed("entry (0, 2) has the wrong sign - look at where +sin(phi) sits
+    in R(Y, phi)")``.
+    """
+
+
+class StudentError(Exception):
+    """The student's code raised while a test called it (see :func:`call_with`).
+
+    ``call`` describes the call (``"deg(0.5)"``) and ``original`` is the exception the student's
+    code raised. The grader reports it as status ``error``. A test may catch it to turn a crash
+    into a hint (``raise Failed(...) from err``); otherwise let it propagate.
+    """
+
+    def __init__(self, call: str, original: BaseException):
+        self.call = call
+        self.original = original
+        super().__init__(f"{call} raised {_describe_exception(original)}")
+
+
+@dataclass(frozen=True)
+class Exercise:
+    """One registered exercise (see :func:`exercise`)."""
+
+    id: str
+    name: str
+    points: float
+    title: str
+    test: Callable[[Any], Any]
+    module: str
+
+    @property
+    def notebook(self) -> str:
+        """The two-digit notebook number the id starts with ("06" for "06-2")."""
+        return self.id.split("-", 1)[0]
+
+
+@dataclass(frozen=True)
+class Result:
+    """What :func:`run_test` found: ``status`` is "passed", "failed" or "error"."""
+
+    id: str
+    status: str
+    points: float
+    max_points: float
+    feedback: str
+
+    @property
+    def passed(self) -> bool:
+        return self.status == PASSED
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "id": self.id,
+            "points": self.points,
+            "max_points": self.max_points,
+            "status": self.status,
+            "feedback": self.feedback,
+        }
+
+
+# The exercise being checked right now, and its random generator (see _random.py).
+_current: contextvars.ContextVar[tuple[Exercise, np.random.Generator] | None] = (
+    contextvars.ContextVar("course_lib_exercise", default=None)
+)
+
+
+def current_exercise() -> Exercise | None:
+    """The exercise whose test is running (None outside :func:`run_test`)."""
+    cur = _current.get()
+    return cur[0] if cur else None
+
+
+def current_rng() -> np.random.Generator | None:
+    """The seeded generator of the running test (None outside :func:`run_test`)."""
+    cur = _current.get()
+    return cur[1] if cur else None
+
+
+def seed_for(exercise_id: str) -> int:
+    """The fixed seed of an exercise's random inputs (the same on every run and machine)."""
+    return zlib.crc32(exercise_id.encode("utf-8"))
+
+
+def exercise(id: str, name: str, points: float = 1, title: str = ""):  # noqa: A002
+    """Register ``test(answer)`` as the check of exercise ``id``.
+
+    Parameters
+    ----------
+    id : str
+        Course-wide unique id, ``"NN-k"``: the notebook number, a dash, the exercise within it
+        (``"06-2"``). It goes in the tag ``ex:06-2`` of the notebook's solution and check cells.
+        A registry module ``nbNN.py`` may only register ids starting with ``NN-``.
+    name : str
+        The name the student's answer is bound to in the notebook: a function (``"rot_y"``) or a
+        variable (``"phi_deg"``). The grader looks this name up after the notebook has run.
+    points : int or float
+        Points for a correct answer (all or nothing).
+    title : str
+        Short description, shown by the grader.
+
+    Returns
+    -------
+    decorator
+        Registers the function and returns it unchanged. The test takes the student's answer,
+        raises :class:`Failed` for a wrong answer and may return a short success text.
+    """
+    if not isinstance(id, str) or not _ID_RE.match(id):
+        raise ValueError(
+            f"exercise id must look like '06-2' (two-digit notebook number, dash, exercise), "
+            f"got {id!r}"
+        )
+    if not isinstance(name, str) or not name.isidentifier():
+        raise ValueError(f"exercise name must be a Python identifier such as 'rot_y', got {name!r}")
+    if isinstance(points, bool) or not isinstance(points, (int, float)) or not points > 0:
+        raise ValueError(f"points must be a positive number, got {points!r}")
+
+    def register(test):
+        if not callable(test):
+            raise TypeError(f"@exercise({id!r}, ...) must decorate a function, got {test!r}")
+        module = getattr(test, "__module__", "") or ""
+        short = module.rsplit(".", 1)[-1]
+        if _MODULE_RE.match(short) and short[2:] != id[:2]:
+            raise ValueError(
+                f"exercise {id!r} is registered in {module}, but ids in {short}.py must start "
+                f"with '{short[2:]}-'"
+            )
+        old = _REGISTRY.get(id)
+        if old is not None and (old.module, old.test.__qualname__) != (module, test.__qualname__):
+            raise ValueError(
+                f"exercise id {id!r} is already registered by {old.module}.{old.test.__qualname__}"
+            )
+        _REGISTRY[id] = Exercise(id, name, points, title, test, module)
+        return test
+
+    return register
+
+
+def _registry_modules() -> list[str]:
+    from . import __path__ as pkg_path
+
+    return sorted(m.name for m in pkgutil.iter_modules(pkg_path) if _MODULE_RE.match(m.name))
+
+
+def _import(module: str) -> None:
+    if module not in _IMPORTED:
+        importlib.import_module(f"{__package__}.{module}")
+        _IMPORTED.add(module)
+
+
+def _natural_key(ex_id: str):
+    return [int(p) if p.isdigit() else p for p in re.split(r"(\d+)", ex_id)]
+
+
+def get(id: str) -> Exercise:  # noqa: A002
+    """Return the registered :class:`Exercise` with this id (loads its ``nbNN`` module)."""
+    if id not in _REGISTRY:
+        m = _ID_RE.match(id) if isinstance(id, str) else None
+        if m and f"nb{m.group(1)}" in _registry_modules():
+            _import(f"nb{m.group(1)}")
+    if id not in _REGISTRY:
+        for module in _registry_modules():
+            _import(module)
+    if id not in _REGISTRY:
+        known = ", ".join(sorted(_REGISTRY, key=_natural_key)) or "none"
+        raise KeyError(f"no exercise is registered with id {id!r} (registered: {known})")
+    return _REGISTRY[id]
+
+
+def all_exercises() -> list[Exercise]:
+    """Every registered exercise (all ``nbNN`` modules loaded), sorted by id."""
+    for module in _registry_modules():
+        _import(module)
+    return [_REGISTRY[k] for k in sorted(_REGISTRY, key=_natural_key)]
+
+
+def _is_notebook_cell(filename: str) -> bool:
+    name = filename.replace("\\", "/")
+    return "/ipykernel_" in name or name.startswith("<ipython-input")
+
+
+def _describe_exception(exc: BaseException) -> str:
+    """``"ZeroDivisionError: division by zero (line 3: return x / 0)"``, naming the student's line.
+
+    The line is the last traceback frame inside a notebook cell, if there is one.
+    """
+    text = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+    for fr in reversed(traceback.extract_tb(exc.__traceback__)):
+        if _is_notebook_cell(fr.filename) and fr.line:
+            return f"{text} (line {fr.lineno}: {fr.line.strip()})"
+    return text
+
+
+def _not_answered(exc: BaseException) -> bool:
+    return isinstance(exc, NotImplementedError)
+
+
+def run_test(ex: Exercise, answer: Any) -> Result:
+    """Run exercise ``ex``'s test on ``answer`` and classify the outcome.
+
+    ``passed`` when the test returns, ``failed`` when it raises :class:`Failed`, ``error`` when
+    the student's code raised (through :func:`call_with`) or the test could not use the answer.
+    Never raises, except KeyboardInterrupt (the grader's timeout interrupt).
+    """
+    token = _current.set((ex, np.random.default_rng(seed_for(ex.id))))
+    try:
+        message = ex.test(answer)
+    except Failed as exc:
+        return Result(ex.id, FAILED, 0, ex.points, str(exc) or "wrong answer")
+    except StudentError as exc:
+        if _not_answered(exc.original):
+            feedback = (
+                f"not answered yet: {exc.call} raised NotImplementedError - replace the line "
+                "`raise NotImplementedError()` with your code"
+            )
+        else:
+            feedback = str(exc)
+        return Result(ex.id, ERROR, 0, ex.points, feedback)
+    except KeyboardInterrupt:
+        raise
+    except BaseException as exc:  # noqa: BLE001 - SystemExit from student code included
+        if _not_answered(exc):
+            feedback = "not answered yet: replace `raise NotImplementedError()` with your code"
+        else:
+            feedback = f"checking {ex.name} raised {_describe_exception(exc)}"
+        return Result(ex.id, ERROR, 0, ex.points, feedback)
+    finally:
+        _current.reset(token)
+    text = message if isinstance(message, str) and message else "correct"
+    return Result(ex.id, PASSED, ex.points, ex.points, text)

@@ -1,0 +1,385 @@
+"""The exercise framework: registry, check(), comparison helpers, seeded inputs, nb00."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import course_lib
+from course_lib import exercises as ex
+from course_lib.exercises import _registry
+
+
+@pytest.fixture
+def register():
+    """Register test-only exercises (ids 99-...) and remove them afterwards."""
+    added = []
+
+    def add(ex_id, name, test, points=1):
+        ex.exercise(ex_id, name, points=points)(test)
+        added.append(ex_id)
+        return ex.get(ex_id)
+
+    yield add
+    for ex_id in added:
+        _registry._REGISTRY.pop(ex_id, None)
+
+
+def failure(fn, *args, **kwargs):
+    with pytest.raises(ex.Failed) as info:
+        fn(*args, **kwargs)
+    return str(info.value)
+
+
+def rot_y_sign_error(phi):
+    c, s = np.cos(phi), np.sin(phi)
+    return np.array([[c, 0.0, -s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+# ---- registry -------------------------------------------------------------------------------
+
+
+def test_get_returns_the_registered_warm_up_exercises():
+    e1, e2 = ex.get("00-1"), ex.get("00-2")
+    assert (e1.name, e1.points, e1.module) == ("identity", 1, "course_lib.exercises.nb00")
+    assert (e2.name, e2.notebook) == ("deg", "00")
+
+
+def test_all_exercises_is_sorted_by_id_and_contains_nb00():
+    ids = [e.id for e in ex.all_exercises()]
+    assert ids[:2] == ["00-1", "00-2"]
+    assert ids == sorted(ids, key=_registry._natural_key)
+
+
+def test_get_unknown_id_names_the_id():
+    with pytest.raises(KeyError, match="no exercise is registered with id '77-9'"):
+        ex.get("77-9")
+
+
+@pytest.mark.parametrize(
+    ("args", "match"),
+    [
+        (("6-2", "rot_y"), "exercise id must look like"),
+        (("06 2", "rot_y"), "exercise id must look like"),
+        (("06-2", "rot y"), "must be a Python identifier"),
+        (("06-2", "rot_y", 0), "points must be a positive number"),
+        (("06-2", "rot_y", True), "points must be a positive number"),
+    ],
+)
+def test_exercise_rejects_bad_arguments(args, match):
+    with pytest.raises(ValueError, match=match):
+        ex.exercise(*args)
+
+
+def test_exercise_rejects_a_duplicate_id(register):
+    register("99-1", "a", lambda answer: None)
+
+    def other(answer):
+        return None
+
+    with pytest.raises(ValueError, match="already registered"):
+        ex.exercise("99-1", "b")(other)
+
+
+def test_exercise_rejects_an_id_of_another_notebook():
+    def test(answer):
+        return None
+
+    test.__module__ = "course_lib.exercises.nb05"
+    with pytest.raises(ValueError, match="must start with '05-'"):
+        ex.exercise("06-1", "x")(test)
+
+
+def test_reregistering_the_same_function_is_allowed(register):
+    def test(answer):
+        return None
+
+    register("99-2", "a", test)
+    ex.exercise("99-2", "a", points=3)(test)
+    assert ex.get("99-2").points == 3
+
+
+# ---- run_test and check ---------------------------------------------------------------------
+
+
+def test_run_test_classifies_passed_failed_error(register):
+    def test(answer):
+        got = ex.call_with(answer, 2.0)
+        ex.expect_close(got, 4.0, "double(2)")
+
+    e = register("99-3", "double", test, points=2)
+    assert ex.run_test(e, lambda x: 2 * x).as_dict() == {
+        "id": "99-3",
+        "points": 2,
+        "max_points": 2,
+        "status": "passed",
+        "feedback": "correct",
+    }
+    wrong = ex.run_test(e, lambda x: x + 1)
+    assert (wrong.status, wrong.points) == ("failed", 0)
+    assert "double(2): wrong value" in wrong.feedback
+    crash = ex.run_test(e, lambda x: x / 0)
+    assert crash.status == "error"
+    assert "double(2) raised ZeroDivisionError" in crash.feedback
+
+
+def test_run_test_reports_not_answered_and_sys_exit_as_error(register):
+    e = register("99-4", "f", lambda answer: ex.call_with(answer, 1))
+
+    def placeholder(x):
+        raise NotImplementedError()
+
+    assert "not answered yet" in ex.run_test(e, placeholder).feedback
+    result = ex.run_test(e, lambda x: sys.exit(3))
+    assert result.status == "error"
+    assert "SystemExit" in result.feedback
+
+
+def test_run_test_lets_keyboard_interrupt_through(register):
+    def stop(x):
+        raise KeyboardInterrupt
+
+    e = register("99-5", "f", lambda answer: ex.call_with(answer, 1))
+    with pytest.raises(KeyboardInterrupt):
+        ex.run_test(e, stop)
+
+
+def test_check_prints_a_tick_and_returns_true(capsys):
+    assert ex.check("00-1", np.eye(3)) is True
+    assert capsys.readouterr().out.startswith("✔ 00-1 identity:")
+
+
+def test_check_prints_feedback_and_returns_false_without_raising(capsys):
+    assert ex.check("00-2", lambda x: x / 0) is False
+    out = capsys.readouterr().out
+    assert out.startswith("✘ 00-2 deg:")
+    assert "ZeroDivisionError" in out
+
+
+def test_check_looks_the_answer_up_by_name_when_it_is_omitted(capsys):
+    global identity
+    identity = np.eye(3)
+    try:
+        assert ex.check("00-1") is True
+    finally:
+        del identity
+    assert ex.check("00-1") is False
+    assert "no variable/function named identity is defined yet" in capsys.readouterr().out
+
+
+# ---- comparison helpers ---------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("got", "message"),
+    [
+        (rot_y_sign_error(0.5), "entry (0, 2) has the wrong sign"),
+        (course_lib.rot_y(0.5).T, "you returned the transpose"),
+        (-course_lib.rot_y(0.5), "every entry has the wrong sign"),
+        (course_lib.rot_y(0.6), "entry (0, 0) should be 0.877583, got 0.825336 (4 of 9"),
+        (np.eye(2), "should have shape (3, 3), got shape (2, 2)"),
+        (course_lib.rot_y(0.5)[None], "extra dimensions of length 1"),
+        (np.array([1.0, 2.0, 3.0]), "should be a 3x3 matrix, got shape (3,)"),
+        (None, "is None - did you forget the `return`"),
+        ("R", "got the string 'R'"),
+        (course_lib.rot_y, "is a function, not a value"),
+        ([[1, 2], [3]], "should contain only numbers"),
+        (np.full((3, 3), np.nan), "contains NaN at entry (0, 0)"),
+    ],
+)
+def test_expect_matrix_messages(got, message):
+    assert message in failure(ex.expect_matrix, got, course_lib.rot_y(0.5), "rot_y(0.5)")
+
+
+def test_expect_matrix_shows_expected_and_got_and_the_hint():
+    def hint(index, got, expected):
+        return "look at where +sin(phi) sits in R(Y, phi)" if index == (0, 2) else None
+
+    text = failure(ex.expect_matrix, rot_y_sign_error(0.5), course_lib.rot_y(0.5), "R", hint)
+    first, expected, _, _, got, _, _ = text.splitlines()
+    assert first == (
+        "R: entry (0, 2) has the wrong sign - look at where +sin(phi) sits in R(Y, phi)"
+    )
+    assert expected.startswith("  expected: [[")
+    assert got.startswith("  got:      [[")
+
+
+def test_expect_matrix_names_the_matrix_of_a_batch():
+    expected = course_lib.rot_z(np.array([0.1, 0.2, 0.3]))
+    got = expected.copy()
+    got[2, 1, 0] *= -1
+    assert "in matrix (2), entry (1, 0) has the wrong sign" in failure(
+        ex.expect_matrix, got, expected, "R"
+    )
+
+
+def test_expect_matrix_accepts_lists_unless_an_ndarray_is_required():
+    R = course_lib.rot_x(0.3)
+    assert isinstance(ex.expect_matrix(R.tolist(), R, "R"), np.ndarray)
+    assert "should be a NumPy array" in failure(
+        ex.expect_matrix, R.tolist(), R, "R", require_ndarray=True
+    )
+
+
+def test_expect_matrix_needs_a_matrix_as_expected_value():
+    with pytest.raises(ValueError, match="needs a matrix"):
+        ex.expect_matrix(1.0, 1.0, "x")
+
+
+@pytest.mark.parametrize(
+    ("got", "expected", "message"),
+    [
+        (2.0, 3.0, "x: wrong value\n  expected: 3\n  got:      2"),
+        (-3.0, 3.0, "x: the sign is wrong"),
+        (90.0, np.pi / 2, "this looks like degrees"),
+        (np.pi / 2, 90.0, "this looks like radians where degrees were expected"),
+        ([1.0, 2.0, 4.0], [1.0, 2.0, 3.0], "entry (2) should be 3, got 4"),
+        ([[1.0, 2.0, 3.0]], [1.0, 2.0, 3.0], "extra dimensions of length 1"),
+        (np.array([1.0]), 1.0, "should be a single number"),
+        (np.array([1.0, 2.0]), 1.0, "should have shape (), got shape (2,)"),
+        (1 + 1j, 1.0, "has an imaginary part"),
+        (np.inf, 1.0, "contains an infinite value"),
+    ],
+)
+def test_expect_close_messages(got, expected, message):
+    assert message in failure(ex.expect_close, got, expected, "x")
+
+
+def test_expect_close_returns_the_answer_as_an_array_and_passes_hints():
+    assert ex.expect_close([1, 2], np.array([1.0, 2.0]), "v").dtype == float
+    text = failure(ex.expect_close, 1.0, 2.0, "x", hint_fn=lambda i, g, e: f"index {i}")
+    assert "x: wrong value - index ()" in text
+
+
+def test_expect_close_compares_complex_values():
+    P = course_lib.pauli_from_quaternion([1.0, 0.0, 0.0, 0.0])
+    ex.expect_close(P, np.eye(2), "P")
+    assert "entry (0, 0)" in failure(ex.expect_close, 1j * P, P, "P")
+
+
+@pytest.mark.parametrize(
+    ("got", "expected", "ok"),
+    [("ZYZ", "ZYZ", True), ("zyz", "ZYZ", False), (True, 1, False), (np.bool_(True), True, True)],
+)
+def test_expect_equal(got, expected, ok):
+    if ok:
+        assert ex.expect_equal(got, expected, "s") is got
+    else:
+        assert f"s should be {expected!r}" in failure(ex.expect_equal, got, expected, "s")
+
+
+def test_expect_rotation_matrix():
+    R = course_lib.rot_x(0.4)
+    assert ex.expect_rotation_matrix(R, "R").shape == (3, 3)
+    assert "reflection" in failure(ex.expect_rotation_matrix, -R, "R")
+    assert "shape (2, 2)" in failure(ex.expect_rotation_matrix, np.eye(2), "R")
+
+
+def test_call_with_wraps_student_exceptions_and_copies_arrays():
+    def mutating(v):
+        v[0] = 99.0
+        return v
+
+    data = np.zeros(3)
+    assert ex.call_with(mutating, data)[0] == 99.0
+    assert data[0] == 0.0
+    with pytest.raises(ex.StudentError, match=r"f\(1, k=2\) raised ZeroDivisionError") as info:
+
+        def f(x, k):
+            return x / 0
+
+        ex.call_with(f, 1, k=2)
+    assert isinstance(info.value.original, ZeroDivisionError)
+    assert "should be a function" in failure(ex.call_with, 3.0, 1)
+
+
+def test_describe_call_shortens_arrays():
+    assert ex.describe_call("f", 0.5, np.zeros(20), k="XYZ") == (
+        "f(0.5, array of shape (20,), k='XYZ')"
+    )
+
+
+# ---- seeded random inputs -------------------------------------------------------------------
+
+
+def test_random_inputs_are_reproducible_per_exercise(register):
+    seen = []
+
+    def test(answer):
+        seen.append((ex.random_angles(3), ex.random_unit_vectors(2), ex.random_rotations(2)))
+
+    e = register("99-6", "x", test)
+    ex.run_test(e, None)
+    ex.run_test(e, None)
+    (a1, v1, r1), (a2, v2, r2) = seen
+    assert np.array_equal(a1, a2) and np.array_equal(v1, v2) and np.array_equal(r1, r2)
+
+
+def test_random_inputs_have_the_promised_shapes_and_properties():
+    angles = ex.random_angles(1000, seed=1)
+    assert angles.shape == (1000,) and np.all(np.abs(angles) >= 0.05)
+    assert np.all((angles >= -np.pi) & (angles < np.pi + 0.05))
+    assert isinstance(ex.random_angles(seed=2), float)
+    v = ex.random_unit_vectors(5, seed=3)
+    assert v.shape == (5, 3) and np.allclose(np.linalg.norm(v, axis=-1), 1.0)
+    R = ex.random_rotations(4, seed=4)
+    assert R.shape == (4, 3, 3) and course_lib.is_rotation_matrix(R).all()
+    assert ex.random_rotations(seed=5).shape == (3, 3)
+    assert not np.array_equal(ex.random_angles(3, seed=6), ex.random_angles(3, seed=7))
+    assert isinstance(ex.rng(8), np.random.Generator)
+
+
+# ---- the warm-up exercises of notebook 00 ---------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("ex_id", "answer"),
+    [
+        ("00-1", np.eye(3)),
+        ("00-1", np.eye(3, dtype=int)),
+        ("00-2", lambda x: x * 180 / np.pi),
+        ("00-2", np.degrees),
+    ],
+)
+def test_nb00_right_answers_pass(ex_id, answer):
+    assert ex.run_test(ex.get(ex_id), answer).status == "passed"
+
+
+@pytest.mark.parametrize(
+    ("ex_id", "answer", "status", "message"),
+    [
+        ("00-1", np.ones((3, 3)), "failed", "entry (0, 1) should be 0, got 1"),
+        ("00-1", np.ones((3, 3)), "failed", "[U] has 0 everywhere off the diagonal"),
+        ("00-1", 2 * np.eye(3), "failed", "[U] has 1 on the diagonal"),
+        ("00-1", [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "failed", "should be a NumPy array"),
+        ("00-2", lambda x: x * np.pi / 180, "failed", "multiply by 180/pi"),
+        ("00-2", lambda x: x, "failed", "looks like radians where degrees were expected"),
+        ("00-2", lambda x: float(np.degrees(x)), "failed", "not on a NumPy array"),
+        ("00-2", lambda x: None, "failed", "is None"),
+        (
+            "00-2",
+            lambda x: np.float64(x) / 0.0 if x == 0 else x * 180 / np.pi,
+            "failed",
+            "contains NaN",
+        ),
+        ("00-2", lambda x: undefined_name, "error", "NameError"),  # noqa: F821
+    ],
+)
+def test_nb00_typical_mistakes_get_a_hint(ex_id, answer, status, message):
+    with np.errstate(all="ignore"):
+        result = ex.run_test(ex.get(ex_id), answer)
+    assert result.status == status
+    assert message in result.feedback
+
+
+def test_importing_the_exercises_stays_light():
+    code = (
+        "import sys, course_lib\n"
+        "assert 'course_lib.exercises' not in sys.modules\n"
+        "import course_lib.exercises, course_lib.exercises.nb00\n"
+        "heavy = {'sympy', 'matplotlib', 'nbclient', 'IPython'}\n"
+        "heavy = [m for m in sys.modules if m.split('.')[0] in heavy]\n"
+        "assert not heavy, heavy\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)
