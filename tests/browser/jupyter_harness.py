@@ -256,7 +256,7 @@ class JupyterServer:
                 # window.jupyterapp, to read kernel states and cell outputs exactly
                 "--LabApp.expose_app_in_browser=True",
             ]
-            log = open(self.log_path, "ab")  # noqa: SIM115 - closed by the child's exit
+            log = open(self.log_path, "ab")  # the child keeps its own copy of the descriptor
             t0 = time.monotonic()
             try:
                 self.proc = subprocess.Popen(
