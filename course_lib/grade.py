@@ -109,7 +109,7 @@ _CHECK = (
 
 # Words in a student's cell that suggest tampering with the grading machinery (a warning only).
 _SUSPICIOUS = re.compile(
-    r"course_lib\.exercises\.|_registry|publish_display_data|course-lib\.grade"
+    r"_registry|_REGISTRY|exercises\._notebook|publish_display_data|course-lib\.grade"
 )
 
 
@@ -249,14 +249,14 @@ class _Kernel:
         except Exception:  # noqa: BLE001 - best effort
             pass
 
-    async def _execute(self, index, timeout):
+    async def _execute(self, index, timeout, store_history=True):
         client = self.client
         cell = self.nb.cells[index]
         client.replies.pop(index, None)
         client.output_chars.pop(index, None)
         client.cell_timeout = timeout
         try:
-            await client.async_execute_cell(cell, index, store_history=False)
+            await client.async_execute_cell(cell, index, store_history=store_history)
         except CellTimeoutError:
             client.cancel_pollers()
             return _Run("timeout", outputs=list(cell.outputs))
@@ -271,10 +271,13 @@ class _Kernel:
         return _Run("ok", outputs=list(cell.outputs))
 
     async def run(self, index, timeout, replay=True):
-        """Run cell ``index``; keep it for replays (``replay``) when it ran to the end."""
+        """Run cell ``index``; keep it for replays (``replay``) when it ran to the end.
+
+        Cells that are not replayed (the grader's checks) stay out of the kernel's history.
+        """
         if self.gone:
             return _Run("notrun", evalue=self.gone)
-        result = await self._execute(index, timeout)
+        result = await self._execute(index, timeout, store_history=replay)
         if result.status in ("ok", "error"):
             if replay:
                 self.history.append((index, timeout))
@@ -559,6 +562,8 @@ async def grade_all(
                 result = await grade_submission(path, timeout, memory_mb, registry, log)
             except GradingError as exc:
                 result = exc
+            except Exception as exc:  # noqa: BLE001 - one broken submission must not stop the rest
+                result = GradingError(f"grading {path} failed: {type(exc).__name__}: {exc}")
         if on_done:
             on_done(path, result)
         return path, result

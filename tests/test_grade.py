@@ -360,20 +360,26 @@ def test_a_table_is_printed_per_submission(graded):
         (b"\xff\xfe\x00garbage", "is not valid JSON"),
     ],
 )
-def test_a_file_that_is_not_a_notebook_is_a_clear_error(tmp_path, content, message):
+def test_a_file_that_is_not_a_notebook_is_a_clear_error(tmp_path, capsys, content, message):
     bad = tmp_path / "00_bad.ipynb"
     bad.write_bytes(content)
-    done = run_grader(bad, "--json", tmp_path / "g.json")
-    assert done.returncode == 1
-    assert message in done.stderr
+    assert grade.main([str(bad), "--json", str(tmp_path / "g.json")]) == 1
+    assert message in capsys.readouterr().err
     assert bad.read_bytes() == content
     assert json.loads((tmp_path / "g.json").read_text()) == {"submissions": []}
 
 
-def test_a_missing_file_is_a_clear_error(tmp_path):
-    done = run_grader(tmp_path / "nope.ipynb")
+def test_a_missing_file_is_a_clear_error(tmp_path, capsys):
+    assert grade.main([str(tmp_path / "nope.ipynb")]) == 1
+    assert "nope.ipynb: no such file" in capsys.readouterr().err
+
+
+def test_the_command_line_reports_a_bad_file_with_a_non_zero_exit_status(tmp_path):
+    bad = tmp_path / "essay.ipynb"
+    bad.write_text("not a notebook")
+    done = run_grader(bad)
     assert done.returncode == 1
-    assert "nope.ipynb: no such file" in done.stderr
+    assert "error: " in done.stderr and "is not a Jupyter notebook" in done.stderr
 
 
 # ---- helpers (no kernel) --------------------------------------------------------------------
