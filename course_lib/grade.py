@@ -517,9 +517,16 @@ async def grade_submission(
             raise GradingError(f"could not start a kernel for {path}: {exc}") from None
         setup = await kernel.run(0, SETUP_TIMEOUT)
         if setup.status != "ok":
+            why = {
+                "dead": "the kernel died",
+                "timeout": f"it took longer than {SETUP_TIMEOUT:g} s",
+                "error": f"{setup.ename}: {setup.evalue}",
+            }.get(setup.status, setup.evalue)
+            low_memory = setup.status == "dead" or re.search(r"[Mm]emory|map segment", why)
+            if low_memory and memory_mb:
+                why += f" (is --memory {memory_mb} MB too small?)"
             raise GradingError(
-                f"the grading kernel could not import course_lib.exercises ({setup.status}: "
-                f"{setup.ename} {setup.evalue})"
+                f"the grading kernel for {path} could not import course_lib.exercises: {why}"
             )
         for index in range(1, len(cells)):
             runs[index] = await kernel.run(index, timeout, replay=index not in checks.values())

@@ -20,7 +20,7 @@ Worked example
     import numpy as np
 
     import course_lib
-    from . import Failed, call_with, describe_call, exercise, expect_matrix, random_angles
+    from . import call_with, describe_call, exercise, expect_close, expect_matrix, random_angles
 
 
     def _sin_hint(index, got, expected):
@@ -40,7 +40,6 @@ Worked example
 
     @exercise("06-3", "phi_deg", points=1, title="the angle of Example 1, in degrees")
     def check_phi_deg(answer):                              # a value, not a function
-        from . import expect_close
         expect_close(answer, 45.0, "phi_deg", atol=1e-6)
 
 The solution cell (tags ``solution``, ``ex:06-2``)::
