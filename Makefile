@@ -9,7 +9,7 @@ BIN    := $(VENV)/bin
 export MPLBACKEND ?= Agg
 export PIP_DISABLE_PIP_VERSION_CHECK = 1
 
-.PHONY: help setup setup-test lab test test-lib test-notebooks test-browser lint format bench release grade clean
+.PHONY: help setup setup-test lab test test-lib test-notebooks test-browser lint format bench clean
 
 help:
 	@echo "make lab    - set up $(VENV) and open JupyterLab on the course"

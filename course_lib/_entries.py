@@ -123,7 +123,10 @@ def map_vectors(x, width, kernel, tail, check=None):
         comps = x.tolist()
         if check is not None:
             check(comps, SCALAR)
-        return np.array(kernel(comps, SCALAR), dtype=float).reshape(tail)
+        values = kernel(comps, SCALAR)
+        if tail == (3, 3):  # one rotation matrix: skip the reshape (classroom loops)
+            return np.array([values[0:3], values[3:6], values[6:9]])
+        return np.array(values, dtype=float).reshape(tail)
     batch = x.shape[:-1]
     flat = x.reshape(-1, width)
     size = int(np.prod(tail))
@@ -154,9 +157,10 @@ def premultiply(axis, c, s, E):
     """Entries of R_axis(t) @ E, where c = cos t, s = sin t (mixes rows n1, n2)."""
     n1, n2 = PLANE[axis]
     out = list(E)
-    r1, r2 = E[n1], E[n2]
-    out[n1] = [c * a - s * b for a, b in zip(r1, r2)]
-    out[n2] = [s * a + c * b for a, b in zip(r1, r2)]
+    a0, a1, a2 = E[n1]
+    b0, b1, b2 = E[n2]
+    out[n1] = [c * a0 - s * b0, c * a1 - s * b1, c * a2 - s * b2]
+    out[n2] = [s * a0 + c * b0, s * a1 + c * b1, s * a2 + c * b2]
     return out
 
 

@@ -172,7 +172,7 @@ def axis_angle_from_matrix(R):
     """
     R = check_rotation_matrix(R, "R")
     w = _vee_antisym(R)
-    wn = np.sqrt((w * w).sum(-1))
+    wn = np.hypot(np.hypot(w[..., 0], w[..., 1]), w[..., 2])  # no underflow for tiny angles
     c2 = R[..., 0, 0] + R[..., 1, 1] + R[..., 2, 2] - 1.0  # 2 cos(phi)
     phi = np.arctan2(wn, c2)
     # Axis from the antisymmetric part (regular case).

@@ -161,8 +161,10 @@ def matrix_from_euler(angles, sequence="XYZ", frame="body"):
         t1, t2, t3 = t[::-1] if reverse else t
         E = en.simple(c, ops.cos(t3), ops.sin(t3))
         E = en.premultiply(b, ops.cos(t2), ops.sin(t2), E)
-        E = en.premultiply(a, ops.cos(t1), ops.sin(t1), E)
-        return [e for row in E for e in row]
+        (r11, r12, r13), (r21, r22, r23), (r31, r32, r33) = en.premultiply(
+            a, ops.cos(t1), ops.sin(t1), E
+        )
+        return [r11, r12, r13, r21, r22, r23, r31, r32, r33]
 
     return en.map_vectors(_angles(angles), 3, kernel, (3, 3))
 

@@ -110,7 +110,7 @@ def axis_angle_from_euler_parameters(eps):
     """
     q = _positive_scalar(check_unit_quaternion(eps, "eps"))
     v = q[..., 1:]
-    n = np.sqrt((v * v).sum(-1))
+    n = np.hypot(np.hypot(v[..., 0], v[..., 1]), v[..., 2])  # no underflow for tiny angles
     phi = 2.0 * np.arctan2(n, q[..., 0])
     with np.errstate(invalid="ignore", divide="ignore"):
         k = np.where((n > 0)[..., None], v / n[..., None], np.array([0.0, 0.0, 1.0]))
@@ -152,33 +152,25 @@ def matrix_from_euler_parameters(eps):
     """
     q = as_float_array(eps, "eps", (4,))
 
-    def check(comps, ops):
+    def kernel(comps, ops):
+        # Entries of R(eps) divided by |eps|^2, so a slightly non-unit eps still gives R.
         w, x, y, z = comps
         n2 = w * w + x * x + y * y + z * z
-        if ops is en.SCALAR:
-            ok = abs(n2 - 1.0) <= UNIT_NORM_TOL
-        else:
-            ok = np.abs(n2 - 1.0).max(initial=0.0) <= UNIT_NORM_TOL
-        if not ok:
+        off = abs(n2 - 1.0) if ops is en.SCALAR else np.abs(n2 - 1.0).max(initial=0.0)
+        if not off <= UNIT_NORM_TOL:
             check_unit_quaternion(q, "eps")  # raises with the measured norm
+        inv = 2.0 / n2
+        x2, y2, z2 = x * inv, y * inv, z * inv
+        wx, wy, wz = w * x2, w * y2, w * z2
+        xy, xz, yz = x * y2, x * z2, y * z2
+        xx, yy, zz = x * x2, y * y2, z * z2
+        return [
+            1.0 - yy - zz, xy - wz, xz + wy,
+            xy + wz, 1.0 - xx - zz, yz - wx,
+            xz - wy, yz + wx, 1.0 - xx - yy,
+        ]  # fmt: skip
 
-    return en.map_vectors(q, 4, _matrix_kernel, (3, 3), check)
-
-
-def _matrix_kernel(comps, ops):
-    """Entries of R(eps), divided by |eps|^2 so that a slightly non-unit eps still gives R."""
-    w, x, y, z = comps
-    ww, xx, yy, zz = w * w, x * x, y * y, z * z
-    inv = 2.0 / (ww + xx + yy + zz)
-    x2, y2, z2 = x * inv, y * inv, z * inv
-    wx, wy, wz = w * x2, w * y2, w * z2
-    xy, xz, yz = x * y2, x * z2, y * z2
-    xx, yy, zz = x * x2, y * y2, z * z2
-    return [
-        1.0 - yy - zz, xy - wz, xz + wy,
-        xy + wz, 1.0 - xx - zz, yz - wx,
-        xz - wy, yz + wx, 1.0 - xx - yy,
-    ]  # fmt: skip
+    return en.map_vectors(q, 4, kernel, (3, 3))
 
 
 def euler_parameters_from_matrix(R):

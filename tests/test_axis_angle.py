@@ -252,7 +252,7 @@ def test_axis_is_a_unit_vector_even_for_tiny_angles(axis, phi):
     of the axis must not be taken as the square root of a sum of squares."""
     k, phi2 = axis_angle_from_matrix(matrix_from_axis_angle(axis, phi))
     assert np.linalg.norm(k) == pytest.approx(1.0, abs=1e-15)
-    assert 0 <= phi2 <= 1.01 * phi
+    assert phi2 == pytest.approx(phi, rel=0.01, abs=1e-320)  # subnormal phi: a few units off
 
 
 def test_axis_angle_of_the_identity_is_zero_angle_with_a_unit_axis():
