@@ -17,6 +17,7 @@ Screenshots go to ``test-artifacts/browser/``.
 
 from __future__ import annotations
 
+import os
 import statistics
 import time
 import urllib.parse
@@ -161,7 +162,8 @@ def check_dice_explorer(page, server, path: str, run_timeout: float, report: lis
         f"{tag}: slider input -> updated figure image: median {median:.0f} ms over {MOVES} "
         f"key presses (min {min(image_ms):.0f}, max {max(image_ms):.0f}; target <= "
         f"{LATENCY_TARGET_MS:.0f} ms: {verdict}); -> matrix readout: median "
-        f"{statistics.median(readout_ms):.0f} ms; open + Run All took {ran_s:.1f} s"
+        f"{statistics.median(readout_ms):.0f} ms; open + Run All took {ran_s:.1f} s; "
+        f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs"
     )
     report.append(f"{tag}: screenshots {before_shot} and {after_shot.name}")
 
