@@ -55,6 +55,8 @@ __all__ = [
     "face_centres",
     "face_normals",
     "visible_faces",
+    "VISIBILITY_TOL",
+    "hidden_by_dice",
     "face_number",
 ]
 
@@ -101,8 +103,10 @@ def _face_corner_indices():
         # order the 4 corners by angle about the outward normal
         u = VERTICES[on_face[0]] - centre
         v = np.cross(n, u)
-        ang = [math.atan2(np.dot(VERTICES[i] - centre, v), np.dot(VERTICES[i] - centre, u))
-               for i in on_face]
+        ang = [
+            math.atan2(np.dot(VERTICES[i] - centre, v), np.dot(VERTICES[i] - centre, u))
+            for i in on_face
+        ]
         faces.append([on_face[j] for j in np.argsort(ang)])
     return np.array(faces)
 
@@ -234,6 +238,55 @@ def visible_faces(R=None, view=DEFAULT_VIEW):
     d = camera_direction(view)
     facing = face_normals(R) @ d
     return {int(n) for n, f in zip(FACE_NUMBERS, facing, strict=True) if f > VISIBILITY_TOL}
+
+
+def hidden_by_dice(points, R=None, view=DEFAULT_VIEW):
+    r"""True for each point that is inside the die or hidden behind it from the camera.
+
+    A point :math:`\mathbf p` (in {A}) is hidden when the ray :math:`\mathbf p + \tau\hat d`,
+    :math:`\tau \ge 0`, towards the camera meets the cube. In the die's own frame the cube is
+    the box :math:`|x_i| \le h`, so the test is the slab test on :math:`R^T\mathbf p` and
+    :math:`R^T\hat d`. The pictures use it to draw the part of an arrow behind the die under
+    the die's faces.
+
+    Parameters
+    ----------
+    points : array_like, shape (..., 3)
+    R : array_like, shape (3, 3), optional
+        Orientation of the die; the identity when omitted.
+    view : View or (elev, azim), optional
+
+    Returns
+    -------
+    ndarray of bool, shape (...)
+
+    Example
+    -------
+    >>> hidden_by_dice([[0, 0, 0], [0, 0, 2], [1.0, 1.4, -1.0]]).tolist()
+    [True, False, True]
+    """
+    p = np.asarray(points, dtype=float)
+    if p.shape[-1:] != (3,) or not np.isfinite(p).all():
+        raise ValueError(f"points must be a finite array of shape (..., 3), got shape {p.shape}")
+    d = camera_direction(view)
+    if R is not None:
+        Rt = check_rotation_matrix(R).T
+        p = p @ Rt.T
+        d = Rt @ d
+    h = HALF_SIDE
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t0 = (-h - p) / d
+        t1 = (h - p) / d
+    lo = np.minimum(t0, t1)
+    hi = np.maximum(t0, t1)
+    # an axis the ray is parallel to: inside the slab for every tau, or never
+    parallel = np.abs(d) < 1e-15
+    inside_slab = np.abs(p) <= h
+    lo = np.where(parallel, np.where(inside_slab, -np.inf, np.inf), lo)
+    hi = np.where(parallel, np.where(inside_slab, np.inf, -np.inf), hi)
+    enter = lo.max(axis=-1)
+    leave = hi.min(axis=-1)
+    return (enter <= leave) & (leave >= 0.0)
 
 
 def face_number(normal):

@@ -1,0 +1,128 @@
+"""Latency of the slider explorers: set a slider's value -> finished ``figure.canvas.draw()``.
+
+Run headless with Agg (``MPLBACKEND=Agg python benchmarks/bench_explorers.py``). For every
+explorer it prints the median over N slider changes of
+
+* **in place** - the path ipympl takes: the slider callback recomputes the orientation with the
+  library and moves the existing artists; then ``figure.canvas.draw()`` (what ipympl's
+  ``draw_idle`` does next). Target: <= 25 ms.
+* **inline fallback** - the same change when no widget frontend exists: the callback also
+  renders the persistent figure to PNG for an ``ipywidgets.Image`` (for information).
+* **re-create** - what a naive ``interact`` does instead: build a new explorer figure and draw it
+  (for comparison).
+
+It prints PASS/MISS against the target and asserts nothing: the machine is shared, so a loaded
+moment shows up as a MISS that a quiet re-run clears. Figures and artists are counted in the
+tests (tests/test_widgets.py), not here.
+"""
+
+import os
+import statistics
+import sys
+import time
+
+os.environ.setdefault("MPLBACKEND", "Agg")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+
+from course_lib.widgets import (  # noqa: E402
+    axis_angle_explorer,
+    euler_explorer,
+    quaternion_explorer,
+)
+
+TARGET_MS = 25.0
+N_CHANGES = 30
+N_RECREATE = 8
+
+
+def _values(explorer):
+    """N_CHANGES slider settings (slider index, value) that sweep every slider."""
+    out = []
+    for n in range(N_CHANGES):
+        i = n % len(explorer.sliders)
+        s = explorer.sliders[i]
+        lo, hi = float(s.min), float(s.max)
+        frac = ((n * 7919) % 97) / 97.0  # a deterministic scatter over the range
+        v = lo + (hi - lo) * frac
+        if s.step and s.step >= 1:
+            v = round(v)
+        out.append((i, v))
+    return out
+
+
+def _median_ms(samples):
+    return 1000.0 * statistics.median(samples)
+
+
+def bench_in_place(factory):
+    """Median wall-clock and CPU time of (set slider value -> finished canvas.draw())."""
+    ex = factory(render="none")
+    fig = ex.figure
+    fig.canvas.draw()
+    wall, cpu = [], []
+    for i, v in _values(ex):
+        t0, c0 = time.perf_counter(), time.process_time()
+        ex.sliders[i].value = v
+        fig.canvas.draw()
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return _median_ms(wall), _median_ms(cpu)
+
+
+def bench_inline(factory):
+    ex = factory(render="image")
+    times = []
+    for i, v in _values(ex):
+        t0 = time.perf_counter()
+        ex.sliders[i].value = v  # the callback renders the PNG
+        times.append(time.perf_counter() - t0)
+    return _median_ms(times)
+
+
+def bench_recreate(factory):
+    times = []
+    for _ in range(N_RECREATE):
+        t0 = time.perf_counter()
+        ex = factory(render="none")
+        ex.figure.canvas.draw()
+        times.append(time.perf_counter() - t0)
+    return _median_ms(times)
+
+
+def main():
+    explorers = [
+        ("euler_explorer", euler_explorer),
+        ("axis_angle_explorer", axis_angle_explorer),
+        ("quaternion_explorer", quaternion_explorer),
+    ]
+    for _, f in explorers:  # warm up fonts, mathtext and caches
+        bench_in_place(f)
+    print(
+        f"matplotlib {matplotlib.__version__}, backend {matplotlib.get_backend()}, "
+        f"{os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}"
+    )
+    print(f"median over {N_CHANGES} slider changes (ms); target: in place <= {TARGET_MS:.0f} ms")
+    header = (
+        f"{'explorer':22s} {'in place':>9s} {'(CPU)':>7s} {'result':>7s} {'inline PNG':>11s} "
+        f"{'re-create':>10s}"
+    )
+    print(header)
+    print("-" * len(header))
+    for name, f in explorers:
+        t_in, c_in = bench_in_place(f)
+        t_png = bench_inline(f)
+        t_new = bench_recreate(f)
+        verdict = "PASS" if t_in <= TARGET_MS else "MISS"
+        print(f"{name:22s} {t_in:9.1f} {c_in:7.1f} {verdict:>7s} {t_png:11.1f} {t_new:10.1f}")
+    print(
+        "in place: wall-clock median; (CPU): this process's CPU time for the same changes (on a "
+        "loaded machine the wall clock also counts waiting for a core)"
+    )
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,944 @@
+r"""Slider explorers for the notebooks: Euler angles, axis-angle, Euler parameters / quaternions.
+
+Lecture topics: Euler angles and gimbal lock (T14-T20), the rotation axis, its eigenvalues and
+Rodrigues' formula (T8-T11), Euler parameters, quaternions and their interpolation (T25, T26).
+
+Each factory returns an explorer object that displays itself in Jupyter and exposes
+
+* ``.sliders``: the angle sliders (degrees; ``explorer.sliders[0].value = 30`` works in a
+  notebook cell or a test),
+* ``.figure``: its matplotlib figure (created once, never re-created),
+* ``.matrix``: the current :math:`{}^A_B[R]` as an ndarray,
+* ``.update()``: re-render from the current slider values, and ``.widget``: the root box.
+
+This module is a thin layer over :mod:`course_lib.plotting`: a slider change computes the
+orientation with the library, moves the existing artists in place and redraws.
+
+How the picture reaches the screen
+----------------------------------
+* With ipympl (``%matplotlib widget``) the figure's canvas is itself a widget in the layout and
+  is redrawn with ``draw_idle()``: no flicker, and the picture can be turned with the mouse.
+* Otherwise (inline backend, a static render, a kernel without the widget frontend) the same
+  persistent figure is rendered to PNG into an ``ipywidgets.Image`` on every change.
+* Under the grader (``course_lib._runtime.grading()``) no widget is created at all: the explorer
+  shows one static picture, and ``.sliders`` are plain objects whose ``.value`` still updates
+  ``.matrix`` when set.
+
+An error inside a slider callback is shown, with its traceback, in the explorer's error area
+(HTML with the CSS class ``course-error``) instead of vanishing into the kernel log.
+
+DOM hooks (CSS classes, for browser tests): the root box has ``course-explorer`` and
+``course-<kind>-explorer`` (kind = euler, axis-angle, quaternion); the angle sliders have
+``course-slider`` and ``course-slider-<i>``; the matrix readout is an HTML widget with class
+``course-matrix`` holding a table whose nine ``<td>`` carry ``data-row`` and ``data-col``; the
+Euler explorer's gimbal-lock mark has class ``course-gimbal-lock``.
+
+Example
+-------
+>>> from course_lib.widgets import euler_explorer
+>>> ex = euler_explorer("XYZ", "body")
+>>> ex.sliders[0].value = 60
+>>> ex.matrix.round(4)[1]
+array([ 0.   ,  0.5  , -0.866])
+"""
+
+import base64
+import html
+import io
+import math
+import traceback
+import warnings
+
+import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+
+from . import _runtime
+from . import plotting as _plot
+from .axis_angle import matrix_from_axis_angle, rotate_vector
+from .euler import (
+    SEQUENCES,
+    GimbalLockWarning,
+    euler_from_matrix,
+    is_gimbal_lock,
+    matrix_from_euler,
+)
+from .position import cartesian_from_spherical
+from .quaternion import euler_parameters_from_matrix, matrix_from_euler_parameters, slerp
+
+__all__ = [
+    "euler_explorer",
+    "axis_angle_explorer",
+    "quaternion_explorer",
+    "EulerExplorer",
+    "AxisAngleExplorer",
+    "QuaternionExplorer",
+    "PlainControl",
+    "matrix_html",
+    "ipympl_active",
+    "EXAMPLE2_QUATERNION",
+]
+
+#: The lecture's Example 2 orientation as Euler parameters: 90 degrees about (-1, -1, 2)/sqrt 6.
+EXAMPLE2_QUATERNION = np.array(
+    [1 / math.sqrt(2), -1 / (2 * math.sqrt(3)), -1 / (2 * math.sqrt(3)), 1 / math.sqrt(3)]
+)
+
+_CLASSICAL_MIDDLE = (0.0, 180.0)
+_TAIT_BRYAN_MIDDLE = (-90.0, 90.0)
+
+
+def ipympl_active():
+    """True when the matplotlib backend is ipympl (``%matplotlib widget`` / ``ipympl``)."""
+    backend = str(matplotlib.get_backend()).lower()
+    return "ipympl" in backend or backend in ("widget", "module://ipympl.backend_nbagg")
+
+
+def matrix_html(R, highlight=None):
+    """The matrix readout: an HTML table of the nine entries to 4 decimals.
+
+    Each ``<td>`` carries ``data-row`` and ``data-col`` (0-based); ``-0.0000`` is written
+    ``0.0000``. ``highlight`` is None, ``("row", i)`` or ``("col", j)``.
+
+    Example
+    -------
+    >>> 'data-row="2" data-col="2">1.0000<' in matrix_html(np.eye(3))
+    True
+    """
+    rows = _plot.format_matrix(R)
+    head = "".join(
+        f'<th style="padding:1px 8px;font-weight:normal">{a}<sub>B</sub></th>' for a in "XYZ"
+    )
+    body = []
+    for i in range(3):
+        cells = []
+        for j in range(3):
+            lit = highlight == ("row", i) or highlight == ("col", j)
+            bg = "background:#ffe08a;" if lit else ""
+            cells.append(
+                f'<td style="{bg}padding:1px 8px;text-align:right" '
+                f'data-row="{i}" data-col="{j}">{rows[i][j]}</td>'
+            )
+        body.append(
+            f'<tr><th style="padding:1px 6px;font-weight:normal">{"XYZ"[i]}<sub>A</sub></th>'
+            + "".join(cells)
+            + "</tr>"
+        )
+    return (
+        '<div style="font-family:monospace">'
+        "<div><sup>A</sup><sub>B</sub>[R] =</div>"
+        '<table class="course-matrix-table" style="border-collapse:collapse;'
+        'border-left:2px solid #333;border-right:2px solid #333">'
+        f"<tr><th></th>{head}</tr>" + "".join(body) + "</table></div>"
+    )
+
+
+def _fmt(x, digits=4):
+    s = f"{float(x):.{digits}f}"
+    return s[1:] if s.startswith("-") and float(s) == 0.0 else s
+
+
+class PlainControl:
+    """A stand-in for an ipywidgets control, used under the grader (no widgets at all).
+
+    It has ``.value`` (clipped to ``[min, max]`` or checked against ``options`` like the real
+    widget), ``.min``, ``.max``, ``.step``, ``.options``, ``.description`` and
+    ``.observe(handler, names="value")``; setting ``.value`` calls the handlers with a change
+    dict, as traitlets does.
+
+    Example
+    -------
+    >>> s = PlainControl(0.0, min=-180.0, max=180.0)
+    >>> s.value = 500
+    >>> s.value
+    180.0
+    """
+
+    def __init__(self, value, min=None, max=None, step=None, options=None, description=""):
+        self._handlers = []
+        self.min = min
+        self.max = max
+        self.step = step
+        self.options = tuple(options) if options is not None else None
+        self.description = description
+        self._value = self._check(value)
+
+    def _check(self, value):
+        if self.options is not None:
+            if value not in self.options:
+                raise ValueError(f"value must be one of {self.options}, got {value!r}")
+            return value
+        value = float(value)
+        if not math.isfinite(value):
+            raise ValueError(f"value must be finite, got {value!r}")
+        if self.min is not None:
+            value = max(value, float(self.min))
+        if self.max is not None:
+            value = min(value, float(self.max))
+        return value
+
+    @property
+    def value(self):
+        return self._value
+
+    @value.setter
+    def value(self, value):
+        new = self._check(value)
+        old = self._value
+        self._value = new
+        if new != old:
+            change = {"name": "value", "old": old, "new": new, "owner": self, "type": "change"}
+            for h in list(self._handlers):
+                h(change)
+
+    def observe(self, handler, names="value"):
+        if names not in ("value", ["value"], ("value",)):
+            raise ValueError(f"PlainControl only reports 'value' changes, got names={names!r}")
+        self._handlers.append(handler)
+
+    def __repr__(self):
+        return f"PlainControl(description={self.description!r}, value={self._value!r})"
+
+
+class _Explorer:
+    """Shared machinery: figure, rendering, slider wiring, error area, display."""
+
+    kind = ""
+    figsize = (4.8, 4.8)
+
+    def __init__(self, render=None):
+        self.static = _runtime.grading()
+        if render is None:
+            render = "ipympl" if (not self.static and ipympl_active()) else "image"
+        if render not in ("ipympl", "image", "none"):
+            raise ValueError(f"render must be None, 'ipympl', 'image' or 'none', got {render!r}")
+        if render == "ipympl" and not ipympl_active():
+            raise ValueError("render='ipympl' needs the ipympl backend (%matplotlib widget)")
+        self.render = "none" if self.static else render
+        self._holding = False
+        self.error = None
+        if self.static:
+            self._w = None
+        else:
+            import ipywidgets
+
+            self._w = ipywidgets
+        if self.render == "ipympl":
+            with plt.ioff():
+                self.figure = plt.figure(figsize=self.figsize)
+            canvas = self.figure.canvas
+            canvas.header_visible = False
+            canvas.footer_visible = False
+            canvas.resizable = False
+        else:
+            self.figure = _plot.new_figure(self.figsize, pyplot=False)
+        self.sliders = []
+
+    # ---- controls -----------------------------------------------------------------------
+    def _slider(self, i, value, vmin, vmax, step, description, readout_format=".0f"):
+        if self._w is None:
+            s = PlainControl(value, min=vmin, max=vmax, step=step, description=description)
+        else:
+            s = self._w.FloatSlider(
+                value=value,
+                min=vmin,
+                max=vmax,
+                step=step,
+                description=description,
+                continuous_update=True,
+                readout_format=readout_format,
+                style={"description_width": "initial"},
+                layout=self._w.Layout(width="340px"),
+            )
+            s.add_class("course-slider")
+            s.add_class(f"course-slider-{i}")
+        s.observe(self._on_change, names="value")
+        return s
+
+    def _html(self, css_class, value=""):
+        if self._w is None:
+            return None
+        h = self._w.HTML(value=value)
+        h.add_class(css_class)
+        return h
+
+    @staticmethod
+    def _set_html(widget, value):
+        if widget is not None and widget.value != value:
+            widget.value = value
+
+    # ---- updating -----------------------------------------------------------------------
+    def _on_change(self, change=None):
+        if self._holding:
+            return
+        if self.static:  # no widgets: a notebook cell set the value, let errors surface there
+            self.update()
+            return
+        try:
+            self.update()
+        except Exception:
+            self._show_error(traceback.format_exc())
+
+    def _show_error(self, text):
+        self.error = text
+        if self._error is not None:
+            self._error.value = (
+                '<pre style="color:#b00020;white-space:pre-wrap;font-size:11px">'
+                f"Error in the explorer's update:\n{html.escape(text)}</pre>"
+            )
+
+    def _clear_error(self):
+        self.error = None
+        if self._error is not None and self._error.value:
+            self._error.value = ""
+
+    def update(self):
+        """Recompute from the current slider values, move the artists, redraw."""
+        self._compute_and_move()
+        self._clear_error()
+        self._draw()
+
+    def _compute_and_move(self):
+        raise NotImplementedError
+
+    def _draw(self):
+        if self.render == "ipympl":
+            self.figure.canvas.draw_idle()
+        elif self.render == "image":
+            self._image.value = self._png()
+
+    def _png(self, caption=False):
+        """The figure as PNG bytes; with ``caption`` the numbers are written into the title."""
+        title = getattr(self, "_title", None)
+        show = caption and title is not None and not self._captioned
+        if show:
+            title.set_text(self.caption)
+        try:
+            buf = io.BytesIO()
+            self.figure.canvas.print_png(buf)
+        finally:
+            if show:
+                title.set_text("")
+        return buf.getvalue()
+
+    def _set_caption(self, text):
+        """Remember the caption; draw it in the figure only where no readouts are shown."""
+        self.caption = text
+        if self._captioned:
+            self._title.set_text(text)
+
+    @property
+    def _captioned(self):
+        # Interactive explorers show the numbers in HTML readouts beside the picture; every
+        # text in the figure costs render time, so the title is only filled in for static
+        # pictures (grader) and for the PNG thumbnail.
+        return self.static
+
+    # ---- layout -------------------------------------------------------------------------
+    def _build_layout(self, controls, readouts):
+        """Root box: controls on top, picture and readouts side by side, the error area."""
+        self._error = self._html("course-error")
+        if self._w is None:
+            self.widget = None
+            self._image = None
+            return
+        w = self._w
+        if self.render == "ipympl":
+            picture = self.figure.canvas
+        else:
+            width, height = (int(round(v * self.figure.dpi)) for v in self.figure.get_size_inches())
+            self._image = w.Image(
+                value=self._png(),
+                format="png",
+                layout=w.Layout(width=f"{width}px", height=f"{height}px"),
+            )
+            picture = self._image
+        right = w.VBox(readouts, layout=w.Layout(padding="0 0 0 12px"))
+        self.widget = w.VBox([w.VBox(controls), w.HBox([picture, right]), self._error])
+        self.widget.add_class("course-explorer")
+        self.widget.add_class(f"course-{self.kind}-explorer")
+
+    # ---- display ------------------------------------------------------------------------
+    def _repr_mimebundle_(self, include=None, exclude=None, **kwargs):
+        png = base64.b64encode(self._png(caption=True)).decode("ascii")
+        bundle = {"text/plain": self._text(), "image/png": png}
+        if self.widget is not None:
+            wb = self.widget._repr_mimebundle_(include=include, exclude=exclude, **kwargs)
+            if isinstance(wb, tuple):
+                wb = wb[0]
+            bundle.update({k: v for k, v in (wb or {}).items() if k != "text/plain"})
+        return bundle
+
+    def _text(self):
+        rows = _plot.format_matrix(self.matrix)
+        lines = [f"{type(self).__name__}: A_B[R] ="] + ["  [" + "  ".join(r) + "]" for r in rows]
+        return "\n".join(lines)
+
+    def __repr__(self):
+        return self._text()
+
+
+# ============================================================================================
+# Euler angles
+
+
+def _is_classical(sequence):
+    s = sequence.replace("-", "")
+    return s[0] == s[2]
+
+
+class EulerExplorer(_Explorer):
+    r"""Three Euler angles, a sequence and a frame; the die, its frames, the matrix, the inverse.
+
+    Lecture topics: T14-T22. The matrix is :func:`course_lib.matrix_from_euler` of the slider
+    angles, and both sets of angles recovered from it by
+    ``euler_from_matrix(R, sequence, frame, both=True)`` are shown (degrees, 4 decimals). When
+    the middle angle reaches the singularity (:func:`course_lib.is_gimbal_lock`) the explorer
+    shows "GIMBAL LOCK" instead of printing a warning.
+
+    Attributes
+    ----------
+    sliders : list of 3 sliders (degrees)
+    sequence, frame : str (settable)
+    matrix : ndarray (3, 3)
+    solutions : ndarray (2, 3), radians
+    gimbal_lock : bool
+    figure, widget, scene
+    """
+
+    kind = "euler"
+
+    def __init__(self, sequence="XYZ", frame="body", angles=(0.0, 0.0, 0.0), render=None):
+        seq = str(sequence).replace("-", "").upper()
+        if seq not in SEQUENCES:
+            raise ValueError(f"sequence must be one of {', '.join(SEQUENCES)}, got {sequence!r}")
+        if frame not in ("body", "space"):
+            raise ValueError(f"frame must be 'body' or 'space', got {frame!r}")
+        a = np.asarray(angles, dtype=float)
+        if a.shape != (3,) or not np.isfinite(a).all():
+            raise ValueError(f"angles must be three finite angles in degrees, got {angles!r}")
+        super().__init__(render)
+        lo, hi = _CLASSICAL_MIDDLE if _is_classical(seq) else _TAIT_BRYAN_MIDDLE
+        names = self._slider_names(seq)
+        self.sliders = [
+            self._slider(0, a[0], -180.0, 180.0, 1.0, names[0]),
+            self._slider(1, float(np.clip(a[1], lo, hi)), lo, hi, 1.0, names[1]),
+            self._slider(2, a[2], -180.0, 180.0, 1.0, names[2]),
+        ]
+        if self._w is None:
+            self._sequence = PlainControl(seq, options=SEQUENCES, description="sequence")
+            self._frame = PlainControl(frame, options=("body", "space"), description="frame")
+        else:
+            self._sequence = self._w.Dropdown(
+                options=list(SEQUENCES),
+                value=seq,
+                description="sequence",
+                layout=self._w.Layout(width="180px"),
+            )
+            self._frame = self._w.ToggleButtons(
+                options=["body", "space"],
+                value=frame,
+                description="frame",
+                style={"button_width": "70px"},
+            )
+            self._sequence.add_class("course-sequence")
+            self._frame.add_class("course-frame")
+        self._sequence.observe(self._on_sequence, names="value")
+        self._frame.observe(self._on_change, names="value")
+
+        ax = _plot.dice_axes(fig=self.figure)
+        self.figure.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.95)
+        self.scene = _plot.DiceScene(ax)
+        self._title = self.figure.suptitle("", fontsize=10, y=0.985)
+
+        self._formula = self._html("course-formula")
+        self._matrix_html = self._html("course-matrix")
+        self._solutions_html = self._html("course-solutions")
+        self._lock_html = self._html("course-gimbal-lock")
+        self._compute_and_move()
+        if self._w is not None:
+            controls = [
+                self.sliders[0],
+                self.sliders[1],
+                self.sliders[2],
+                self._w.HBox([self._sequence, self._frame]),
+            ]
+            readouts = [self._formula, self._matrix_html, self._solutions_html, self._lock_html]
+        else:
+            controls = readouts = []
+        self._build_layout(controls, readouts)
+
+    @staticmethod
+    def _slider_names(seq):
+        return [f"θ{i + 1} about {seq[i]} (°)" for i in range(3)]
+
+    # properties
+    @property
+    def sequence(self):
+        """The Euler-angle sequence, e.g. ``"XYZ"`` (settable)."""
+        return self._sequence.value
+
+    @sequence.setter
+    def sequence(self, value):
+        seq = str(value).replace("-", "").upper()
+        if seq not in SEQUENCES:
+            raise ValueError(f"sequence must be one of {', '.join(SEQUENCES)}, got {value!r}")
+        self._sequence.value = seq
+
+    @property
+    def frame(self):
+        """``"body"`` or ``"space"`` (settable)."""
+        return self._frame.value
+
+    @frame.setter
+    def frame(self, value):
+        if value not in ("body", "space"):
+            raise ValueError(f"frame must be 'body' or 'space', got {value!r}")
+        self._frame.value = value
+
+    @property
+    def angles(self):
+        """The slider angles in radians, shape (3,)."""
+        return np.radians([s.value for s in self.sliders])
+
+    def _on_sequence(self, change):
+        """Adapt the middle slider's range to the new sequence, keeping the values valid."""
+        seq = self.sequence
+        mid = self.sliders[1]
+        self._holding = True
+        try:
+            if _is_classical(seq) and mid.min < 0:
+                mid.max = _CLASSICAL_MIDDLE[1]
+                mid.value = abs(mid.value)
+                mid.min = _CLASSICAL_MIDDLE[0]
+            elif not _is_classical(seq) and mid.min >= 0:
+                mid.min = _TAIT_BRYAN_MIDDLE[0]
+                mid.value = float(np.clip(mid.value, *_TAIT_BRYAN_MIDDLE))
+                mid.max = _TAIT_BRYAN_MIDDLE[1]
+            for s, name in zip(self.sliders, self._slider_names(seq), strict=True):
+                s.description = name
+        finally:
+            self._holding = False
+        self._on_change(change)
+
+    def _compute_and_move(self):
+        seq, frame = self.sequence, self.frame
+        deg = [s.value for s in self.sliders]
+        R = matrix_from_euler(np.radians(deg), seq, frame)
+        lock = bool(is_gimbal_lock(R, seq, frame))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", GimbalLockWarning)
+            sol = euler_from_matrix(R, seq, frame, both=True)
+        self.matrix = R
+        self.solutions = np.asarray(sol)
+        self.gimbal_lock = lock
+        self.scene.update(R)
+        name = "-".join(seq)
+        self._set_caption(
+            f"{frame}-fixed {name}  ({deg[0]:.0f}°, {deg[1]:.0f}°, {deg[2]:.0f}°)"
+            + ("   GIMBAL LOCK" if lock else "")
+        )
+        if self._w is None:
+            return
+        a, b, c = seq
+        if frame == "body":
+            formula = f"R = R<sub>{a}</sub>(θ1) R<sub>{b}</sub>(θ2) R<sub>{c}</sub>(θ3)"
+            note = "about the moving axes: post-multiply"
+        else:
+            formula = f"R = R<sub>{c}</sub>(θ3) R<sub>{b}</sub>(θ2) R<sub>{a}</sub>(θ1)"
+            note = "about the fixed axes of {A}: pre-multiply"
+        self._set_html(
+            self._formula, f"<div><b>{frame}-fixed {name}</b>: {formula}<br><i>{note}</i></div>"
+        )
+        self._set_html(self._matrix_html, matrix_html(R))
+        deg_sol = np.degrees(self.solutions)
+        rows = "".join(
+            f"<tr><td>{label}</td>"
+            + "".join(f'<td style="text-align:right;padding:0 6px">{_fmt(v)}</td>' for v in r)
+            + "</tr>"
+            for label, r in zip(("solution 1", "solution 2"), deg_sol, strict=True)
+        )
+        extra = ""
+        if lock:
+            zero = "θ1 = 0" if _is_classical(seq) else "θ3 = 0"
+            extra = (
+                f"<div><i>θ1 and θ3 turn about the same line: only their sum or difference "
+                f"is determined; the library returns the lecture's choice {zero}.</i></div>"
+            )
+        self._set_html(
+            self._solutions_html,
+            "<div>angles recovered from R (degrees):</div>"
+            '<table style="font-family:monospace"><tr><th></th><th>θ1</th><th>θ2</th>'
+            f"<th>θ3</th></tr>{rows}</table>{extra}",
+        )
+        self._set_html(
+            self._lock_html,
+            '<b style="color:#c00000;font-size:16px">GIMBAL LOCK</b>' if lock else "",
+        )
+
+
+def euler_explorer(sequence="XYZ", frame="body", angles=(0.0, 0.0, 0.0), render=None):
+    r"""Explore Euler angles: three sliders, the 12 sequences, body- or space-fixed.
+
+    Lecture topics: Euler angles (T14-T22), gimbal lock (T17, T20). Shows the die and its
+    frames, :math:`{}^A_B[R]` to 4 decimals, both Euler solutions recovered from the matrix, and
+    "GIMBAL LOCK" when the middle angle reaches the singularity (:math:`\pm 90^\circ` for three
+    distinct axes, :math:`0^\circ` or :math:`180^\circ` for two).
+
+    Parameters
+    ----------
+    sequence : str
+        One of the 12 sequences (``"XYZ"``, ``"ZYZ"``, ... ; dashes allowed).
+    frame : {"body", "space"}
+    angles : three floats
+        Initial slider values in **degrees**.
+    render : {None, "image", "none"}
+        None chooses ipympl when it is the backend, else a PNG in an Image widget. "none" only
+        moves the artists (the caller draws; used by the benchmark).
+
+    Returns
+    -------
+    EulerExplorer
+
+    Example
+    -------
+    >>> ex = euler_explorer("ZYZ")
+    >>> ex.sliders[1].value = 0
+    >>> ex.gimbal_lock
+    True
+    """
+    return EulerExplorer(sequence, frame, angles, render)
+
+
+# ============================================================================================
+# axis-angle
+
+#: The point Q rotated to Q' in the axis-angle explorer (outside the die: |Q| > sqrt(3)/2).
+Q_POINT = np.array([0.25, 0.95, 0.55])
+
+
+class AxisAngleExplorer(_Explorer):
+    r"""An axis (polar and azimuth angles) and an angle φ; the axis through the die, the
+    eigenvalues :math:`1, e^{\pm i\phi}` and a point Q rotated to Q' by Rodrigues' formula.
+
+    Sliders (degrees): ``sliders[0]`` the axis' polar angle from :math:`Z_A` (0..180),
+    ``sliders[1]`` its azimuth from :math:`X_A` (-180..180), ``sliders[2]`` the angle φ
+    (-180..180). The default is the lecture's Example 2: 90° about :math:`(-1,-1,2)/\sqrt6`.
+
+    Attributes
+    ----------
+    axis : ndarray (3,), unit
+    angle : float, radians
+    matrix : ndarray (3, 3)
+    eigenvalues : ndarray (3,), complex: 1, e^{iφ}, e^{-iφ} (computed from the matrix)
+    q, q_rotated : ndarray (3,): Q and Q' = rotate_vector(Q, k, φ)
+    """
+
+    kind = "axis-angle"
+    figsize = (6.4, 4.8)
+
+    def __init__(self, axis=(-1.0, -1.0, 2.0), angle=90.0, render=None):
+        k = np.asarray(axis, dtype=float)
+        if k.shape != (3,) or not np.isfinite(k).all() or not np.any(k):
+            raise ValueError(f"axis must be a finite non-zero 3-vector, got {axis!r}")
+        k = k / np.linalg.norm(k)
+        polar = math.degrees(math.acos(max(-1.0, min(1.0, k[2]))))
+        azim = math.degrees(math.atan2(k[1], k[0]))
+        super().__init__(render)
+        self.sliders = [
+            self._slider(0, polar, 0.0, 180.0, 1.0, "axis polar angle from Z_A (°)", ".1f"),
+            self._slider(1, azim, -180.0, 180.0, 1.0, "axis azimuth from X_A (°)", ".1f"),
+            self._slider(2, float(angle), -180.0, 180.0, 1.0, "rotation angle φ (°)", ".1f"),
+        ]
+        fig = self.figure
+        ax = _plot.dice_axes(fig=fig, rect=(0.0, 0.0, 0.75, 0.95))
+        self.scene = _plot.DiceScene(ax)
+        self.axis_line = _plot.AxisArtist(ax, dice=self.scene.dice)
+        self.points = _plot.PointArtist(
+            ax, ["Q", "Q'"], ["#7a3db8", "#e07b00"], dice=self.scene.dice
+        )
+        # eigenvalues on the unit circle
+        eax = fig.add_axes((0.74, 0.06, 0.25, 0.33))
+        t = np.linspace(0, 2 * np.pi, 121)
+        eax.plot(np.cos(t), np.sin(t), color="#999999", lw=0.8)
+        eax.plot([-1.25, 1.25, np.nan, 0, 0], [0, 0, np.nan, -1.25, 1.25], color="#cccccc", lw=0.6)
+        (self._eig_markers,) = eax.plot([1, 0, 0], [0, 1, -1], "o", color="#7a3db8", ms=6)
+        eax.set_xlim(-1.3, 1.3)
+        eax.set_ylim(-1.3, 1.3)
+        eax.set_aspect("equal")
+        eax.set_axis_off()
+        eax.text(0, 1.32, r"eigenvalues $1, e^{\pm i\phi}$", ha="center", va="bottom", fontsize=9)
+        self.eigen_ax = eax
+        self._title = fig.suptitle("", fontsize=10, y=0.985)
+
+        self._axis_html = self._html("course-axis")
+        self._matrix_html = self._html("course-matrix")
+        self._eig_html = self._html("course-eigenvalues")
+        self._q_html = self._html("course-rodrigues")
+        self._compute_and_move()
+        if self._w is not None:
+            readouts = [self._axis_html, self._matrix_html, self._eig_html, self._q_html]
+            self._build_layout(list(self.sliders), readouts)
+        else:
+            self._build_layout([], [])
+
+    def _compute_and_move(self):
+        polar, azim, phi_deg = (s.value for s in self.sliders)
+        k = cartesian_from_spherical([1.0, math.radians(polar), math.radians(azim)])
+        phi = math.radians(phi_deg)
+        R = matrix_from_axis_angle(k, phi)
+        q_rot = rotate_vector(Q_POINT, k, phi)
+        arc = rotate_vector(Q_POINT, k, np.linspace(0.0, phi, 41))
+        ev = np.linalg.eigvals(R)
+        # order: the real eigenvalue 1 first, then e^{+i phi}, e^{-i phi}
+        i1 = int(np.argmin(np.abs(ev - 1.0)))
+        rest = [ev[j] for j in range(3) if j != i1]
+        rest.sort(key=lambda z: -z.imag * (1 if math.sin(phi) >= 0 else -1))
+        self.axis = k
+        self.angle = phi
+        self.matrix = R
+        self.eigenvalues = np.array([ev[i1], *rest])
+        self.q = Q_POINT.copy()
+        self.q_rotated = q_rot
+        self.scene.update(R)
+        self.axis_line.update(k, dice_R=R)
+        self.points.update(np.array([Q_POINT, q_rot]), path=arc, dice_R=R)
+        self._eig_markers.set_data(self.eigenvalues.real, self.eigenvalues.imag)
+        self._set_caption(f"φ = {phi_deg:.1f}° about k = ({k[0]:.3f}, {k[1]:.3f}, {k[2]:.3f})")
+        if self._w is None:
+            return
+        self._set_html(
+            self._axis_html,
+            f"<div>k̂ = ({_fmt(k[0])}, {_fmt(k[1])}, {_fmt(k[2])}), φ = {_fmt(phi_deg, 2)}°</div>",
+        )
+        self._set_html(self._matrix_html, matrix_html(R))
+        ev_txt = ", ".join(
+            f"{_fmt(z.real)} {'+' if z.imag >= 0 else '−'} {_fmt(abs(z.imag))}i"
+            for z in self.eigenvalues
+        )
+        self._set_html(
+            self._eig_html,
+            f"<div>eigenvalues: {ev_txt}<br>= 1, cos φ ± i sin φ = 1, e<sup>±iφ</sup></div>",
+        )
+        self._set_html(
+            self._q_html,
+            "<div>Rodrigues: Q' = Q cos φ + (k̂ × Q) sin φ + (1 − cos φ)(k̂·Q) k̂<br>"
+            f"Q = ({', '.join(_fmt(v, 3) for v in Q_POINT)}) → "
+            f"Q' = ({', '.join(_fmt(v, 3) for v in q_rot)})</div>",
+        )
+
+
+def axis_angle_explorer(axis=(-1.0, -1.0, 2.0), angle=90.0, render=None):
+    r"""Explore the axis-angle form: the axis through the die, φ, eigenvalues and Rodrigues.
+
+    Lecture topics: eigenvalues :math:`1, e^{\pm i\phi}` (T8), the rotation axis (T9),
+    Rodrigues' formula (T10) and the (k, φ) matrix (T11). The default is Example 2, 90° about
+    :math:`(-1, -1, 2)/\sqrt6`.
+
+    Parameters
+    ----------
+    axis : 3 floats
+        Initial axis (normalised; it sets the polar and azimuth sliders).
+    angle : float
+        Initial φ in **degrees**.
+    render : {None, "image", "none"}
+
+    Returns
+    -------
+    AxisAngleExplorer
+
+    Example
+    -------
+    >>> ex = axis_angle_explorer()
+    >>> ex.matrix.round(4)[0]
+    array([ 0.1667, -0.6498, -0.7416])
+    """
+    return AxisAngleExplorer(axis, angle, render)
+
+
+# ============================================================================================
+# quaternions
+
+
+class QuaternionExplorer(_Explorer):
+    r"""Slerp between two orientations with a t slider; the Euler parameters shown live.
+
+    Lecture topics: Euler parameters (T25) and quaternions (T26): the lecture's video of the
+    quaternion elements changing while the die turns. The die turns about a fixed axis from
+    ``q0`` (t = 0) to ``q1`` (t = 1), :math:`q(t) =` :func:`course_lib.slerp`; a plot shows
+    the four components against t with a marker at the current t, and :math:`|q(t)| = 1`.
+
+    Attributes
+    ----------
+    sliders : [t slider] (0..1)
+    quaternion : ndarray (4,), the current Euler parameters (e0 >= 0)
+    q0, q1 : ndarray (4,) (settable)
+    matrix : ndarray (3, 3)
+    """
+
+    kind = "quaternion"
+    figsize = (7.6, 3.8)
+    _T = np.linspace(0.0, 1.0, 101)
+
+    def __init__(self, q0=(1.0, 0.0, 0.0, 0.0), q1=EXAMPLE2_QUATERNION, t=0.0, render=None):
+        self._q0 = _unit_quaternion(q0, "q0")
+        self._q1 = _unit_quaternion(q1, "q1")
+        super().__init__(render)
+        self.sliders = [self._slider(0, float(t), 0.0, 1.0, 0.01, "t", ".2f")]
+        fig = self.figure
+        ax = _plot.dice_axes(fig=fig, rect=(0.0, 0.0, 0.5, 0.93))
+        self.scene = _plot.DiceScene(ax)
+        self.axis_line = _plot.AxisArtist(ax, linewidth=1.6, dice=self.scene.dice)
+        cax = fig.add_axes((0.57, 0.13, 0.37, 0.72))
+        from matplotlib.collections import LineCollection
+
+        colours = ("#222222", "#d62728", "#2ca02c", "#1f3fbf")
+        # the four curves in one collection (e2 dashed: it can lie on top of e1), the four
+        # markers in one scatter: fewer artists to redraw
+        self._curves = LineCollection(
+            [np.zeros((2, 2))] * 4,
+            colors=colours,
+            linewidths=1.6,
+            linestyles=["-", "-", (0, (4, 2)), "-"],
+        )
+        cax.add_collection(self._curves)
+        self._curve_labels = [
+            cax.text(1.02, 0.0, f"$e_{i}$", color=c, fontsize=10, va="center", clip_on=False)
+            for i, c in enumerate(colours)
+        ]
+        (self._norm_line,) = cax.plot([], [], ":", color="#888888", lw=1.4)
+        cax.text(0.02, 0.97, "$|q(t)|$", color="#666666", fontsize=9, va="top")
+        (self._tline,) = cax.plot([0.0, 0.0], [-1.1, 1.15], color="#aaaaaa", lw=1.0)
+        self._markers = cax.scatter(np.zeros(4), np.zeros(4), s=36, c=colours, zorder=3)
+        _plot.light_axes(
+            cax,
+            (0.0, 1.0),
+            (-1.1, 1.15),
+            xticks=(0.0, 1.0),
+            yticks=(-1.0, 0.0, 1.0),
+            xlabel="t",
+            title="Euler parameters q(t)",
+        )
+        self.curve_ax = cax
+        self._title = fig.suptitle("", fontsize=10, y=0.985)
+        self._quat_html = self._html("course-quaternion")
+        self._matrix_html = self._html("course-matrix")
+        self._set_curves()
+        self._compute_and_move()
+        if self._w is not None:
+            self._build_layout(list(self.sliders), [self._quat_html, self._matrix_html])
+        else:
+            self._build_layout([], [])
+
+    @property
+    def q0(self):
+        """Start orientation (Euler parameters); settable."""
+        return self._q0.copy()
+
+    @q0.setter
+    def q0(self, value):
+        self._q0 = _unit_quaternion(value, "q0")
+        self._set_curves()
+        self._on_change()
+
+    @property
+    def q1(self):
+        """End orientation (Euler parameters); settable."""
+        return self._q1.copy()
+
+    @q1.setter
+    def q1(self, value):
+        self._q1 = _unit_quaternion(value, "q1")
+        self._set_curves()
+        self._on_change()
+
+    @property
+    def t(self):
+        return float(self.sliders[0].value)
+
+    def _set_curves(self):
+        path = slerp(self._q0, self._q1, self._T)
+        ends = path[-1].copy()
+        order = np.argsort(ends)
+        for a, b in zip(order[:-1], order[1:], strict=True):  # keep the end labels apart
+            if ends[b] - ends[a] < 0.1:
+                ends[b] = ends[a] + 0.1
+        self._curves.set_segments([np.column_stack([self._T, path[:, i]]) for i in range(4)])
+        for i in range(4):
+            self._curve_labels[i].set_y(ends[i])
+        self._norm_line.set_data(self._T, np.linalg.norm(path, axis=1))
+        # the fixed axis of the turn, in {A}: the axis of q(1) q(0)^-1
+        R0 = matrix_from_euler_parameters(self._q0)
+        R1 = matrix_from_euler_parameters(path[-1])
+        rel = R1 @ R0.T
+        w = np.array([rel[2, 1] - rel[1, 2], rel[0, 2] - rel[2, 0], rel[1, 0] - rel[0, 1]])
+        if np.linalg.norm(w) < 1e-9:
+            # no turn (or a half turn): fall back to the vector part of the relative quaternion
+            e = euler_parameters_from_matrix(rel)
+            w = e[1:] if np.linalg.norm(e[1:]) > 1e-9 else np.array([0.0, 0.0, 1.0])
+        self._turn_axis = w / np.linalg.norm(w)
+
+    def _compute_and_move(self):
+        t = self.t
+        q = np.asarray(slerp(self._q0, self._q1, t), dtype=float)
+        self.path_quaternion = q
+        self.quaternion = -q if q[0] < 0 else q.copy()
+        R = matrix_from_euler_parameters(q)
+        self.matrix = R
+        self.scene.update(R)
+        self.axis_line.update(self._turn_axis, dice_R=R)
+        self._markers.set_offsets(np.column_stack([np.full(4, t), q]))
+        self._tline.set_xdata([t, t])
+        n = float(np.linalg.norm(q))
+        e = self.quaternion
+        self._set_caption(
+            f"t = {t:.2f}:  q = ({e[0]:.4f}, {e[1]:.4f}, {e[2]:.4f}, {e[3]:.4f}),  |q| = {n:.4f}"
+        )
+        if self._w is None:
+            return
+        turn = math.degrees(2 * math.acos(min(1.0, e[0])))
+        cells = "".join(
+            f'<td data-index="{i}" style="text-align:right;padding:0 8px">{_fmt(v)}</td>'
+            for i, v in enumerate(e)
+        )
+        self._set_html(
+            self._quat_html,
+            f"<div>t = {t:.2f}; Euler parameters (e<sub>0</sub> ≥ 0):</div>"
+            '<table style="font-family:monospace"><tr><th>e<sub>0</sub></th><th>e<sub>1</sub>'
+            "</th><th>e<sub>2</sub></th><th>e<sub>3</sub></th></tr>"
+            f"<tr>{cells}</tr></table><div>|q| = {n:.4f}; "
+            f"rotation angle 2 acos e<sub>0</sub> = {turn:.2f}°</div>",
+        )
+        self._set_html(self._matrix_html, matrix_html(R))
+
+
+def _unit_quaternion(q, name):
+    q = np.asarray(q, dtype=float)
+    if q.shape != (4,) or not np.isfinite(q).all():
+        raise ValueError(f"{name} must be 4 finite numbers (e0, e1, e2, e3), got {q!r}")
+    n = float(np.linalg.norm(q))
+    if abs(n - 1.0) > 1e-3:
+        raise ValueError(f"{name} must be a unit quaternion, got |{name}| = {n:.6g}")
+    return q / n
+
+
+def quaternion_explorer(q0=(1.0, 0.0, 0.0, 0.0), q1=EXAMPLE2_QUATERNION, t=0.0, render=None):
+    r"""Explore Euler parameters and slerp: a t slider turns the die from q0 to q1.
+
+    Lecture topics: T25, T26. Defaults: from the identity to the Example 2 orientation,
+    :math:`(1/\sqrt2, -1/(2\sqrt3), -1/(2\sqrt3), 1/\sqrt3)`, a 90° turn about the fixed axis
+    :math:`(-1,-1,2)/\sqrt6`. The components of :math:`q(t)` are plotted against t, with
+    :math:`|q(t)| = 1` all the way.
+
+    Returns
+    -------
+    QuaternionExplorer
+
+    Example
+    -------
+    >>> ex = quaternion_explorer()
+    >>> ex.sliders[0].value = 1.0
+    >>> ex.quaternion.round(5)
+    array([ 0.70711, -0.28868, -0.28868,  0.57735])
+    """
+    return QuaternionExplorer(q0, q1, t, render)

@@ -1,0 +1,463 @@
+"""The slider explorers, driven headlessly through their sliders.
+
+Each test sets slider values as a notebook cell would (``explorer.sliders[0].value = 30``) and
+checks ``.matrix`` and the readouts against the library; other tests check that the figure and
+its artists are reused, the DOM hooks, error reporting, and the grader's widget-free mode.
+"""
+
+import doctest
+import math
+import os
+import warnings
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import ipywidgets  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+import course_lib  # noqa: E402
+from course_lib import (  # noqa: E402
+    GimbalLockWarning,
+    euler_from_matrix,
+    euler_parameters_from_matrix,
+    is_gimbal_lock,
+    matrix_from_axis_angle,
+    matrix_from_euler,
+    matrix_from_euler_parameters,
+    rotate_vector,
+    slerp,
+)
+from course_lib import widgets as W  # noqa: E402
+from course_lib._runtime import GRADING_ENV  # noqa: E402
+
+EXAMPLE2 = np.array(
+    [[0.1667, -0.6498, -0.7416], [0.9832, 0.1667, 0.0749], [0.0749, -0.7416, 0.6667]]
+)
+FACTORIES = [W.euler_explorer, W.axis_angle_explorer, W.quaternion_explorer]
+KINDS = {
+    "euler_explorer": "euler",
+    "axis_angle_explorer": "axis-angle",
+    "quaternion_explorer": "quaternion",
+}
+
+
+@pytest.fixture(autouse=True)
+def _not_grading(monkeypatch):
+    monkeypatch.delenv(GRADING_ENV, raising=False)
+    yield
+    plt.close("all")
+
+
+def _count_artists(fig):
+    return len(fig.findobj(include_self=False))
+
+
+# ---- Euler explorer ------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def shared_euler_explorer():
+    """One explorer for the 24 sequence/frame cases: switching them is part of the test."""
+    return W.euler_explorer(render="none")
+
+
+@pytest.mark.parametrize("sequence", course_lib.SEQUENCES)
+@pytest.mark.parametrize("frame", ["body", "space"])
+def test_euler_explorer_matrix_and_solutions_follow_the_sliders(
+    sequence, frame, shared_euler_explorer
+):
+    ex = shared_euler_explorer
+    ex.sequence = sequence
+    ex.frame = frame
+    classical = sequence[0] == sequence[2]
+    values = (35.0, 70.0 if classical else -40.0, -120.0)
+    for s, v in zip(ex.sliders, values):
+        s.value = v
+    R = matrix_from_euler(np.radians(values), sequence, frame)
+    np.testing.assert_allclose(ex.matrix, R, atol=1e-12)
+    np.testing.assert_allclose(ex.solutions, euler_from_matrix(R, sequence, frame, both=True))
+    for sol in ex.solutions:  # both solutions rebuild the matrix
+        np.testing.assert_allclose(matrix_from_euler(sol, sequence, frame), R, atol=1e-12)
+    assert ex.gimbal_lock is False
+
+
+def test_euler_explorer_reproduces_the_lectures_body_and_space_xyz_numbers():
+    ex = W.euler_explorer("XYZ", "body", angles=(60, 45, -75))
+    np.testing.assert_allclose(
+        ex.matrix,
+        [[0.1830, 0.6830, 0.7071], [-0.3245, 0.7209, -0.6124], [-0.9280, -0.1174, 0.3536]],
+        atol=5e-5,
+    )
+    np.testing.assert_allclose(
+        np.degrees(ex.solutions), [[60, 45, -75], [-120, 135, 105]], atol=1e-9
+    )
+    ex.frame = "space"
+    np.testing.assert_allclose(
+        ex.matrix,
+        [[0.1830, 0.6415, -0.7450], [-0.6830, -0.4621, -0.5657], [-0.7071, 0.6124, 0.3536]],
+        atol=5e-5,
+    )
+
+
+def test_euler_explorer_has_three_degree_sliders_with_the_specified_ranges():
+    ex = W.euler_explorer("XYZ")
+    assert [(s.min, s.max, s.step) for s in ex.sliders] == [
+        (-180, 180, 1),
+        (-90, 90, 1),
+        (-180, 180, 1),
+    ]
+    assert all(s.continuous_update for s in ex.sliders)
+    ex.sequence = "ZYZ"
+    assert (ex.sliders[1].min, ex.sliders[1].max) == (0, 180)
+    ex.sequence = "Z-X-Y"
+    assert (ex.sliders[1].min, ex.sliders[1].max) == (-90, 90)
+
+
+def test_changing_the_sequence_keeps_slider_values_valid_and_updates_the_matrix():
+    ex = W.euler_explorer("XYZ", angles=(10, -45, 20))
+    ex.sequence = "ZYZ"
+    assert ex.sliders[1].value == 45  # |theta2|: inside 0..180
+    np.testing.assert_allclose(ex.matrix, matrix_from_euler(np.radians([10, 45, 20]), "ZYZ"))
+    ex.sliders[1].value = 150
+    ex.sequence = "XYZ"
+    assert ex.sliders[1].value == 90
+    np.testing.assert_allclose(ex.matrix, matrix_from_euler(np.radians([10, 90, 20]), "XYZ"))
+    assert ex.gimbal_lock
+
+
+@pytest.mark.parametrize(
+    ("sequence", "middle"), [("XYZ", 90), ("XYZ", -90), ("ZYX", 90), ("ZYZ", 0), ("ZXZ", 180)]
+)
+def test_gimbal_lock_is_marked_without_a_warning_printout(sequence, middle):
+    ex = W.euler_explorer(sequence)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        ex.sliders[0].value = 30
+        ex.sliders[1].value = middle
+        ex.sliders[2].value = 20
+    assert not [w for w in caught if issubclass(w.category, GimbalLockWarning)]
+    assert ex.gimbal_lock is True
+    assert is_gimbal_lock(ex.matrix, sequence, "body")
+    assert "GIMBAL LOCK" in ex._lock_html.value
+    for sol in ex.solutions:  # the lecture's convention still rebuilds R
+        np.testing.assert_allclose(matrix_from_euler(sol, sequence), ex.matrix, atol=1e-9)
+    ex.sliders[1].value = middle - 1 if middle > 0 else middle + 1
+    assert ex.gimbal_lock is False
+    assert ex._lock_html.value == ""
+
+
+def test_euler_explorer_rejects_bad_arguments():
+    with pytest.raises(ValueError, match="sequence"):
+        W.euler_explorer("XXY")
+    with pytest.raises(ValueError, match="frame"):
+        W.euler_explorer("XYZ", "world")
+    with pytest.raises(ValueError, match="angles"):
+        W.euler_explorer("XYZ", angles=(1, 2))
+    ex = W.euler_explorer()
+    with pytest.raises(ValueError, match="sequence"):
+        ex.sequence = "ABC"
+
+
+# ---- axis-angle explorer -------------------------------------------------------------------
+
+
+def test_axis_angle_explorer_default_is_the_lectures_example_2():
+    ex = W.axis_angle_explorer()
+    np.testing.assert_allclose(ex.matrix, EXAMPLE2, atol=1e-4)
+    np.testing.assert_allclose(ex.axis, np.array([-1, -1, 2]) / math.sqrt(6), atol=1e-12)
+    np.testing.assert_allclose(ex.eigenvalues, [1, 1j, -1j], atol=1e-12)
+
+
+def test_axis_angle_explorer_follows_its_sliders():
+    ex = W.axis_angle_explorer(render="none")
+    ex.sliders[0].value = 60
+    ex.sliders[1].value = 30
+    ex.sliders[2].value = 130
+    k = np.array(
+        [
+            math.sin(math.radians(60)) * math.cos(math.radians(30)),
+            math.sin(math.radians(60)) * math.sin(math.radians(30)),
+            math.cos(math.radians(60)),
+        ]
+    )
+    phi = math.radians(130)
+    np.testing.assert_allclose(ex.axis, k, atol=1e-12)
+    assert ex.angle == pytest.approx(phi)
+    np.testing.assert_allclose(ex.matrix, matrix_from_axis_angle(k, phi), atol=1e-12)
+    np.testing.assert_allclose(ex.q_rotated, rotate_vector(ex.q, k, phi), atol=1e-12)
+    np.testing.assert_allclose(ex.q_rotated, ex.matrix @ ex.q, atol=1e-12)  # Rodrigues = R Q
+    np.testing.assert_allclose(ex.eigenvalues, [1, np.exp(1j * phi), np.exp(-1j * phi)], atol=1e-9)
+    np.testing.assert_allclose(np.abs(ex.eigenvalues), 1.0)
+
+
+# ---- quaternion explorer -------------------------------------------------------------------
+
+
+def test_quaternion_explorer_slerps_from_identity_to_example_2():
+    ex = W.quaternion_explorer(render="none")
+    np.testing.assert_allclose(ex.quaternion, [1, 0, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(ex.matrix, np.eye(3), atol=1e-12)
+    ex.sliders[0].value = 1.0
+    np.testing.assert_allclose(ex.quaternion, W.EXAMPLE2_QUATERNION, atol=1e-12)
+    np.testing.assert_allclose(ex.matrix, EXAMPLE2, atol=1e-4)
+    for t in (0.25, 0.5, 0.8):
+        ex.sliders[0].value = t
+        q = slerp([1, 0, 0, 0], W.EXAMPLE2_QUATERNION, t)
+        np.testing.assert_allclose(ex.quaternion, q, atol=1e-12)
+        assert np.linalg.norm(ex.quaternion) == pytest.approx(1.0)
+        np.testing.assert_allclose(ex.matrix, matrix_from_euler_parameters(q), atol=1e-12)
+        np.testing.assert_allclose(
+            euler_parameters_from_matrix(ex.matrix), ex.quaternion, atol=1e-12
+        )
+        assert "1.0000" in ex._quat_html.value  # |q| = 1 shown
+
+
+def test_quaternion_explorer_endpoints_can_be_set_and_e0_stays_non_negative():
+    ex = W.quaternion_explorer()
+    half_turn_x = [0.0, 1.0, 0.0, 0.0]
+    ex.q0 = [math.cos(1.4), math.sin(1.4), 0, 0]
+    ex.q1 = half_turn_x
+    ex.sliders[0].value = 1.0
+    assert ex.quaternion[0] >= 0
+    np.testing.assert_allclose(ex.matrix, np.diag([1.0, -1.0, -1.0]), atol=1e-12)
+    with pytest.raises(ValueError, match="unit quaternion"):
+        ex.q1 = [2.0, 0, 0, 0]
+
+
+# ---- all explorers: contracts --------------------------------------------------------------
+
+
+@pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)
+def test_figure_and_artists_are_reused_on_every_slider_change(factory):
+    ex = factory()
+    fig = ex.figure
+    fignums = plt.get_fignums()
+    n_axes = len(fig.axes)
+    n_artists = _count_artists(fig)
+    png0 = ex._image.value
+    for n in range(12):
+        s = ex.sliders[n % len(ex.sliders)]
+        s.value = s.min + (s.max - s.min) * (1 + (n * 5) % 11) / 12
+    assert ex.figure is fig
+    assert plt.get_fignums() == fignums
+    assert len(fig.axes) == n_axes
+    assert _count_artists(fig) == n_artists
+    png = bytes(ex._image.value)
+    assert png != bytes(png0) and png.startswith(b"\x89PNG")
+
+
+@pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)
+def test_explorer_exposes_sliders_figure_matrix_widget_and_update(factory):
+    ex = factory()
+    assert isinstance(ex.figure, matplotlib.figure.Figure)
+    assert isinstance(ex.widget, ipywidgets.Box)
+    assert all(isinstance(s, ipywidgets.FloatSlider) for s in ex.sliders)
+    assert ex.matrix.shape == (3, 3)
+    np.testing.assert_allclose(ex.matrix.T @ ex.matrix, np.eye(3), atol=1e-12)
+    before = ex.matrix.copy()
+    ex.update()
+    np.testing.assert_allclose(ex.matrix, before)
+
+
+def _descendants(widget):
+    out = [widget]
+    for child in getattr(widget, "children", ()):
+        out += _descendants(child)
+    return out
+
+
+@pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)
+def test_dom_hooks_for_the_browser_test(factory):
+    ex = factory()
+    assert "course-explorer" in ex.widget._dom_classes
+    assert f"course-{KINDS[factory.__name__]}-explorer" in ex.widget._dom_classes
+    for i, s in enumerate(ex.sliders):
+        assert "course-slider" in s._dom_classes
+        assert f"course-slider-{i}" in s._dom_classes
+    everything = _descendants(ex.widget)
+    for s in ex.sliders:
+        assert s in everything
+    matrices = [w for w in everything if "course-matrix" in getattr(w, "_dom_classes", ())]
+    assert len(matrices) == 1 and isinstance(matrices[0], ipywidgets.HTML)
+    html = matrices[0].value
+    assert html.count("<td ") == 9
+    expected = course_lib.plotting.format_matrix(ex.matrix)
+    for i in range(3):
+        for j in range(3):
+            assert f'data-row="{i}" data-col="{j}"' in html
+            cell = html.split(f'data-row="{i}" data-col="{j}"', 1)[1]
+            assert cell.split(">", 1)[1].startswith(expected[i][j] + "<")
+    assert "-0.0000" not in html
+    assert any("course-error" in getattr(w, "_dom_classes", ()) for w in everything)
+
+
+def test_euler_gimbal_lock_hook_is_in_the_layout():
+    ex = W.euler_explorer()
+    lock = [
+        w for w in _descendants(ex.widget) if "course-gimbal-lock" in getattr(w, "_dom_classes", ())
+    ]
+    assert lock == [ex._lock_html]
+
+
+def test_matrix_html_normalises_negative_zero():
+    html = W.matrix_html(
+        np.diag([1.0, -1.0, -1.0]) @ np.array([[1, -1e-17, 0], [0, 1, 0], [0, 0, 1.0]])
+    )
+    assert "-0.0000" not in html
+    assert html.count("0.0000") == 6
+
+
+@pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)
+def test_errors_in_a_callback_are_shown_in_the_explorer(factory, monkeypatch):
+    ex = factory()
+
+    def broken(R):
+        raise RuntimeError("the update blew up")
+
+    monkeypatch.setattr(ex.scene, "update", broken)
+    ex.sliders[0].value = ex.sliders[0].max  # no exception escapes into the kernel log ...
+    assert "RuntimeError: the update blew up" in ex._error.value  # ... it is shown instead
+    assert "Traceback" in ex._error.value
+    assert "course-error" in ex._error._dom_classes
+    assert "the update blew up" in ex.error
+    monkeypatch.undo()
+    ex.sliders[0].value = ex.sliders[0].min
+    assert ex._error.value == "" and ex.error is None
+
+
+@pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)
+def test_explorer_displays_as_its_widget_with_a_png_thumbnail(factory):
+    ex = factory()
+    bundle = ex._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+    assert bundle["application/vnd.jupyter.widget-view+json"]["model_id"] == ex.widget.model_id
+    assert "image/png" in bundle and "text/plain" in bundle
+    assert "A_B[R]" in bundle["text/plain"]
+
+
+# ---- the grader's mode: no widgets at all --------------------------------------------------
+
+
+@pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)
+def test_under_the_grader_no_widget_is_created_and_sliders_still_work(factory, monkeypatch):
+    monkeypatch.setenv(GRADING_ENV, "1")
+
+    def no_widgets(self, *args, **kwargs):
+        raise AssertionError("an ipywidget was created under the grader")
+
+    monkeypatch.setattr(ipywidgets.Widget, "__init__", no_widgets)
+    ex = factory()
+    assert ex.widget is None
+    assert isinstance(ex.figure, matplotlib.figure.Figure)
+    assert all(isinstance(s, W.PlainControl) for s in ex.sliders)
+    before = ex.matrix.copy()
+    s = ex.sliders[-1]
+    s.value = s.max if s.value != s.max else s.min
+    assert not np.allclose(ex.matrix, before)
+    bundle = ex._repr_mimebundle_()
+    assert set(bundle) == {"text/plain", "image/png"}
+
+
+def test_under_the_grader_the_euler_sliders_update_the_matrix(monkeypatch):
+    monkeypatch.setenv(GRADING_ENV, "1")
+    ex = W.euler_explorer("ZYZ")
+    for s, v in zip(ex.sliders, (30, 60, 90)):
+        s.value = v
+    np.testing.assert_allclose(
+        ex.matrix, [[-0.5, -0.4330, 0.75], [0.8660, -0.25, 0.4330], [0, 0.8660, 0.5]], atol=5e-5
+    )
+    ex.sliders[1].value = 500  # clipped like a real slider
+    assert ex.sliders[1].value == 180
+    assert ex.gimbal_lock
+    ex.sequence = "XYZ"
+    assert ex.sliders[1].value == 90
+
+
+def test_under_the_grader_callback_errors_are_raised_not_hidden(monkeypatch):
+    monkeypatch.setenv(GRADING_ENV, "1")
+    ex = W.euler_explorer()
+    monkeypatch.setattr(ex.scene, "update", lambda R: 1 / 0)
+    with pytest.raises(ZeroDivisionError):
+        ex.sliders[0].value = 10
+
+
+def test_plain_control_behaves_like_a_slider_and_a_dropdown():
+    seen = []
+    s = W.PlainControl(0.0, min=-90, max=90, step=1)
+    s.observe(lambda change: seen.append((change["old"], change["new"])), names="value")
+    s.value = 30
+    s.value = 30  # unchanged: no notification
+    s.value = -200
+    assert seen == [(0.0, 30.0), (30.0, -90.0)]
+    d = W.PlainControl("XYZ", options=course_lib.SEQUENCES)
+    with pytest.raises(ValueError, match="one of"):
+        d.value = "ABC"
+
+
+def test_render_argument_is_checked():
+    with pytest.raises(ValueError, match="render"):
+        W.euler_explorer(render="svg")
+    with pytest.raises(ValueError, match="ipympl"):
+        W.euler_explorer(render="ipympl")  # the backend here is Agg
+
+
+def test_docstring_examples_of_widgets_run():
+    globs = {"np": np, "math": math, **{k: getattr(course_lib, k) for k in course_lib.__all__}}
+    result = doctest.testmod(W, extraglobs=globs, optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted > 0
+    assert result.failed == 0
+
+
+# ---- a real kernel with ipympl -------------------------------------------------------------
+
+KERNEL_CELLS = [
+    "%matplotlib widget",
+    """
+import matplotlib, numpy as np
+from course_lib.widgets import euler_explorer, axis_angle_explorer, quaternion_explorer
+from course_lib import matrix_from_euler
+ex = euler_explorer("XYZ")
+ex.sliders[0].value = 60
+ex.sliders[1].value = 45
+ex.sliders[2].value = -75
+assert np.allclose(ex.matrix, matrix_from_euler(np.radians([60, 45, -75]), "XYZ"))
+assert ex.render == "ipympl", ex.render
+assert ex.figure.canvas in ex.widget.children[1].children
+assert ex.error is None, ex.error
+ex
+""",
+    """
+aa = axis_angle_explorer(); aa.sliders[2].value = 45
+q = quaternion_explorer(); q.sliders[0].value = 0.5
+assert aa.error is None and q.error is None
+print(type(ex.figure.canvas).__module__, len(matplotlib.pyplot.get_fignums()))
+q
+""",
+]
+
+
+@pytest.mark.slow
+def test_explorers_run_in_a_real_kernel_with_ipympl():
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(src) for src in KERNEL_CELLS]
+    env_backend = os.environ.pop("MPLBACKEND", None)
+    try:
+        client = nbclient.NotebookClient(
+            nb, timeout=120, kernel_name="python3", resources={"metadata": {"path": os.getcwd()}}
+        )
+        client.execute()
+    finally:
+        if env_backend is not None:
+            os.environ["MPLBACKEND"] = env_backend
+    outputs = nb.cells[2].outputs
+    text = "".join(o.get("text", "") for o in outputs if o.output_type == "stream")
+    assert "ipympl" in text
+    shown = [o for o in nb.cells[1].outputs + outputs if o.output_type == "execute_result"]
+    assert all("application/vnd.jupyter.widget-view+json" in o["data"] for o in shown)
+    assert not [o for c in nb.cells for o in c.outputs if o.output_type == "error"]
