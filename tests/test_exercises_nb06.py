@@ -54,8 +54,8 @@ def not_answered(*args):
 SOLUTIONS = {
     "06-1": xyz_matrix,
     "06-2": xyz_inverse,
-    "06-3": theta2_deg,
-    "06-4": zyz_inverse,
+    "06-4": theta2_deg,
+    "06-3": zyz_inverse,
 }
 
 
@@ -78,20 +78,20 @@ def test_registry_names_match_the_notebook_names():
     assert names == {
         "06-1": "xyz_matrix",
         "06-2": "xyz_inverse",
-        "06-3": "theta2_deg",
-        "06-4": "zyz_inverse",
+        "06-4": "theta2_deg",
+        "06-3": "zyz_inverse",
     }
 
 
 def test_theta2_is_the_lecture_number():
     assert f"{theta2_deg:.4f}" == "-47.8663"
-    assert result("06-3", -47.8663).passed
+    assert result("06-4", -47.8663).passed
 
 
 # ---- unanswered is an error ------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("ex_id", ["06-1", "06-2", "06-4"])
+@pytest.mark.parametrize("ex_id", ["06-1", "06-2", "06-3"])
 def test_not_implemented_is_an_error_not_a_pass(ex_id):
     res = result(ex_id, not_answered)
     assert res.status == "error"
@@ -172,7 +172,7 @@ def test_xyz_inverse_accepts_angles_shifted_by_two_pi():
     ],
 )
 def test_theta2_wrong_values(value, message):
-    res = result("06-3", value)
+    res = result("06-4", value)
     assert res.status == "failed"
     assert message in res.feedback
 
@@ -188,12 +188,12 @@ def test_theta2_wrong_values(value, message):
     ],
 )
 def test_zyz_inverse_wrong_answers(wrong, message):
-    res = result("06-4", wrong)
+    res = result("06-3", wrong)
     assert res.status == "failed", res.feedback
     assert message in res.feedback
 
 
 def test_student_exception_is_reported_as_error():
-    res = result("06-4", lambda R: 1 / 0)
+    res = result("06-3", lambda R: 1 / 0)
     assert res.status == "error"
     assert "ZeroDivisionError" in res.feedback

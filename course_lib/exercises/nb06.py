@@ -2,8 +2,8 @@
 
 * ``06-1``: write ``xyz_matrix(t1, t2, t3)``, the body-fixed X-Y-Z matrix Rx(t1) Ry(t2) Rz(t3).
 * ``06-2``: write ``xyz_inverse(R)``, the lecture's "+" root of the X-Y-Z inverse (radians).
-* ``06-3``: bind ``theta2_deg`` to the middle X-Y-Z angle of Example 2, in degrees (-47.8663).
-* ``06-4``: write ``zyz_inverse(R)``, the "+" root of the Z-Y-Z inverse (theta2 in [0, pi]).
+* ``06-3``: write ``zyz_inverse(R)``, the "+" root of the Z-Y-Z inverse (theta2 in [0, pi]).
+* ``06-4``: bind ``theta2_deg`` to the middle X-Y-Z angle of Example 2, in degrees (-47.8663).
 """
 
 import warnings
@@ -182,7 +182,22 @@ def check_xyz_inverse(answer):
 # 06-3
 
 
-@exercise("06-3", "theta2_deg", points=1, title="theta2 of Example 2 (X-Y-Z), in degrees")
+@exercise("06-3", "zyz_inverse", points=3, title="Z-Y-Z angles from R, the '+' root")
+def check_zyz_inverse(answer):
+    lecture = course_lib.matrix_from_euler(LECTURE_ZYZ, "ZYZ")
+    cases = [("R of (30°, 60°, 90°)", lecture), ("Example 2", _example2())]
+    cases += [
+        (f"random R no. {n + 1}", R) for n, R in enumerate(_regular_rotations(6, "ZYZ", 1e-2))
+    ]
+    _check_inverse(answer, "zyz_inverse", "ZYZ", cases)
+    return "zyz_inverse returns the '+' root; the other one is (t1 + pi, -t2, t3 + pi)"
+
+
+# --------------------------------------------------------------------------------------------
+# 06-4
+
+
+@exercise("06-4", "theta2_deg", points=1, title="theta2 of Example 2 (X-Y-Z), in degrees")
 def check_theta2_deg(answer):
     plus, minus = np.degrees(course_lib.euler_from_matrix(_example2(), "XYZ", both=True))
     zyz = np.degrees(course_lib.euler_from_matrix(_example2(), "ZYZ"))
@@ -223,18 +238,3 @@ def check_theta2_deg(answer):
         ),
     )
     return f"theta2 = {plus[1]:.4f}° = -asin((2 + sqrt 6)/6)"
-
-
-# --------------------------------------------------------------------------------------------
-# 06-4
-
-
-@exercise("06-4", "zyz_inverse", points=3, title="Z-Y-Z angles from R, the '+' root")
-def check_zyz_inverse(answer):
-    lecture = course_lib.matrix_from_euler(LECTURE_ZYZ, "ZYZ")
-    cases = [("R of (30°, 60°, 90°)", lecture), ("Example 2", _example2())]
-    cases += [
-        (f"random R no. {n + 1}", R) for n, R in enumerate(_regular_rotations(6, "ZYZ", 1e-2))
-    ]
-    _check_inverse(answer, "zyz_inverse", "ZYZ", cases)
-    return "zyz_inverse returns the '+' root; the other one is (t1 + pi, -t2, t3 + pi)"
