@@ -78,6 +78,8 @@ def playwright_api(chromium_executable):
 def scratch_dir(chromium_executable):
     """The run's scratch folder; at the end, fail if a process that names it is still alive."""
     path = Path(tempfile.mkdtemp(prefix="course-browser-"))
+    for old in ARTIFACTS_DIR.glob("failure-*.png"):  # from an earlier run
+        old.unlink()
     atexit.register(kill_leftovers, str(path))
     yield path
     leftovers = kill_leftovers(str(path))
