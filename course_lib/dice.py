@@ -268,11 +268,14 @@ def hidden_by_dice(points, R=None, view=DEFAULT_VIEW):
     p = np.asarray(points, dtype=float)
     if p.shape[-1:] != (3,) or not np.isfinite(p).all():
         raise ValueError(f"points must be a finite array of shape (..., 3), got shape {p.shape}")
-    d = camera_direction(view)
-    if R is not None:
-        Rt = check_rotation_matrix(R).T
-        p = p @ Rt.T
-        d = Rt @ d
+    R = np.eye(3) if R is None else check_rotation_matrix(R)
+    return _hidden(p, R, camera_direction(view))
+
+
+def _hidden(p, R, d):
+    """:func:`hidden_by_dice` without input checks (p (..., 3), R validated, d unit)."""
+    p = p @ R  # rows R^T p: the points in the die's frame
+    d = d @ R
     h = HALF_SIDE
     with np.errstate(divide="ignore", invalid="ignore"):
         t0 = (-h - p) / d

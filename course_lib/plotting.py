@@ -390,6 +390,18 @@ def _view_of(ax):
     return _dice.View(elev=float(ax.elev), azim=float(ax.azim))
 
 
+def _hidden(points, dice_R, ax):
+    """Which points the die (orientation ``dice_R``, validated) hides from the axes' camera."""
+    return _dice._hidden(np.asarray(points, float), dice_R, _dice.camera_direction(_view_of(ax)))
+
+
+def _dice_orientation(dice_R, dice):
+    """The die's orientation for an occlusion test: given (validated here), the die's, or None."""
+    if dice_R is not None:
+        return check_rotation_matrix(dice_R, "dice_R")
+    return None if dice is None else dice.R
+
+
 # --------------------------------------------------------------------------------------------
 # updaters
 
@@ -412,7 +424,9 @@ class _FaceLabel(art3d.Text3D):
         if facing > _dice.VISIBILITY_TOL:  # exactly the faces of visible_faces()
             # a face seen nearly edge-on gets a smaller numeral
             scale = min(1.0, 0.3 + 1.2 * facing)
-            self.set_fontsize(round(self.full_size * scale / 2.0) * 2.0)  # few sizes: cached
+            size = round(self.full_size * scale / 2.0) * 2.0  # a few sizes only: layout cached
+            if size != self.get_fontsize():
+                self.set_fontsize(size)
             super().draw(renderer)
         self.stale = False
 
@@ -478,11 +492,11 @@ class DiceArtist:
         """Move the die to orientation ``R`` (no new artists)."""
         R = check_rotation_matrix(R)
         self.R = R
-        self.polygons = _dice.face_polygons(R)
+        self.polygons = (_dice.VERTICES @ R.T)[_dice.FACES]
         self.faces.set_verts(list(self.polygons))
         if self.labels:
-            centres = _dice.face_centres(R) * 1.02
-            normals = _dice.face_normals(R)
+            normals = _dice.FACE_NORMALS @ R.T
+            centres = (1.02 * _dice.HALF_SIDE) * normals
             for t, c, n in zip(self.labels, centres, normals, strict=True):
                 t.set_position_3d(c)
                 t.normal = n
@@ -517,7 +531,7 @@ class _Strokes:
         if dice_R is None:
             hidden = np.zeros(len(pieces), dtype=bool)
         else:
-            hidden = _dice.hidden_by_dice(pieces.mean(axis=1), dice_R, _view_of(self.ax))
+            hidden = _hidden(pieces.mean(axis=1), dice_R, self.ax)
         self.pieces = pieces
         self.hidden_mask = hidden
         self.visible.set_segments(pieces[~hidden])
@@ -536,27 +550,35 @@ class _Strokes:
 
 
 def _arrow_pieces(origin, directions, lengths, view, head=0.12, pieces=_PIECES):
-    """Shaft pieces and two head barbs for each arrow; returns (pieces, arrow index)."""
+    """Shaft pieces and two head barbs for each arrow; returns (pieces, arrow index).
+
+    Arrow a runs from ``origin`` along the unit vector ``directions[a]`` for ``lengths[a]``;
+    the barbs lie in the plane of the screen (perpendicular to the camera direction).
+    """
+    u = np.asarray(directions, float).reshape(-1, 3)
+    L = np.asarray(lengths, float).reshape(-1)
+    n = len(u)
     d = _dice.camera_direction(view)
-    segs, owner = [], []
     s = np.linspace(0.0, 1.0, pieces + 1)
-    for a, (u, L) in enumerate(zip(directions, lengths, strict=True)):
-        u = np.asarray(u, float)
-        tip = origin + L * u
-        pts = origin + np.outer(s * (L - 0.5 * head), u)
-        segs.extend(np.stack([pts[:-1], pts[1:]], axis=1))
-        owner.extend([a] * pieces)
-        w = np.cross(u, d)
-        nw = np.linalg.norm(w)
-        if nw < 1e-6:  # pointing at the camera: any perpendicular will do
-            w = np.cross(u, [1.0, 0.0, 0.0] if abs(u[0]) < 0.9 else [0.0, 1.0, 0.0])
-            nw = np.linalg.norm(w)
-        w = w / nw
-        base = tip - head * u
-        segs.append(np.array([tip, base + 0.45 * head * w]))
-        segs.append(np.array([tip, base - 0.45 * head * w]))
-        owner.extend([a, a])
-    return np.array(segs), np.array(owner)
+    # shafts: (n, pieces + 1, 3) points, stopping short of the tip so the head stays sharp
+    pts = origin + (s[None, :, None] * (L - 0.5 * head)[:, None, None]) * u[:, None, :]
+    shafts = np.stack([pts[:, :-1], pts[:, 1:]], axis=2).reshape(-1, 2, 3)
+    w = np.cross(u, d)
+    nw = np.linalg.norm(w, axis=1)
+    facing = nw < 1e-6  # pointing at the camera: any perpendicular will do
+    if facing.any():
+        alt = np.where(np.abs(u[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
+        w = np.where(facing[:, None], np.cross(u, alt), w)
+        nw = np.linalg.norm(w, axis=1)
+    w = w / nw[:, None]
+    tip = origin + L[:, None] * u
+    base = tip - head * u
+    barbs = np.stack(
+        [np.stack([tip, base + 0.45 * head * w], 1), np.stack([tip, base - 0.45 * head * w], 1)],
+        axis=1,
+    ).reshape(-1, 2, 3)
+    owner = np.concatenate([np.repeat(np.arange(n), pieces), np.repeat(np.arange(n), 2)])
+    return np.concatenate([shafts, barbs]), owner
 
 
 class FrameArtist:
@@ -643,17 +665,14 @@ class FrameArtist:
         """
         R = check_rotation_matrix(R)
         self.R = R
-        if dice_R is None and self.dice is not None:
-            dice_R = self.dice.R
+        dice_R = _dice_orientation(dice_R, self.dice)
         view = _view_of(self.ax)
         pieces, owner = _arrow_pieces(np.zeros(3), R.T, [self.length] * 3, view)
         widths = np.full(len(pieces), self.linewidth)
         self.strokes.set(pieces, self.colours[owner], widths, dice_R)
         if self.labels:
             tips = R.T * (self.length + 0.13)
-            hidden = (
-                np.zeros(3, bool) if dice_R is None else _dice.hidden_by_dice(tips, dice_R, view)
-            )
+            hidden = np.zeros(3, bool) if dice_R is None else _hidden(tips, dice_R, self.ax)
             for t, p, h in zip(self.labels, tips, hidden, strict=True):
                 t.set_position_3d(p)
                 t.set_alpha(_HIDDEN_ALPHA if h else None)
@@ -717,15 +736,14 @@ class AxisArtist:
             raise ValueError(f"k must be a finite non-zero 3-vector, got {k!r}")
         k = k / n
         self.k = k
-        if dice_R is None and self.dice is not None:
-            dice_R = self.dice.R
+        dice_R = _dice_orientation(dice_R, self.dice)
         view = _view_of(self.ax)
         L = self.length
         pieces, _ = _arrow_pieces(-L * k, [k], [2 * L], view, pieces=2 * _PIECES)
         colours = np.tile(self.colour, (len(pieces), 1))
         self.strokes.set(pieces, colours, np.full(len(pieces), self.linewidth), dice_R)
         tip = (L + 0.12) * k
-        hidden = False if dice_R is None else bool(_dice.hidden_by_dice(tip, dice_R, view))
+        hidden = False if dice_R is None else bool(_hidden(tip, dice_R, self.ax))
         self.label.set_position_3d(tip)
         self.label.set_alpha(_HIDDEN_ALPHA if hidden else None)
 
@@ -758,14 +776,8 @@ class PointArtist:
     def update(self, points, path=None, path_colour="#555555", dice_R=None):
         """Move the points (n, 3) and redraw the polyline ``path`` (m, 3) in place."""
         points = np.asarray(points, float).reshape(-1, 3)
-        if dice_R is None and self.dice is not None:
-            dice_R = self.dice.R
-        view = _view_of(self.ax)
-        hidden = (
-            np.zeros(len(points), bool)
-            if dice_R is None
-            else _dice.hidden_by_dice(points, dice_R, view)
-        )
+        dice_R = _dice_orientation(dice_R, self.dice)
+        hidden = np.zeros(len(points), bool) if dice_R is None else _hidden(points, dice_R, self.ax)
         for m, t, p, h in zip(self.markers, self.labels, points, hidden, strict=True):
             m.set_data_3d([p[0]], [p[1]], [p[2]])
             m.set_alpha(_HIDDEN_ALPHA if h else None)
