@@ -8,8 +8,8 @@ explorer it prints the median over N slider changes of
   ``draw_idle`` does next). Target: <= 25 ms.
 * **inline fallback** - the same change when no widget frontend exists: the callback also
   renders the persistent figure to PNG for an ``ipywidgets.Image`` (for information).
-* **re-create** - what a naive ``interact`` does instead: build a new explorer figure and draw it
-  (for comparison).
+* **re-create** - what a naive ``interact`` does instead: build the explorer again (its figure,
+  artists and widgets) and draw it (for comparison).
 
 It prints PASS/MISS against the target and asserts nothing: the machine is shared, so a loaded
 moment shows up as a MISS that a quiet re-run clears. Figures and artists are counted in the

@@ -522,7 +522,7 @@ class _Strokes:
         self.ax = ax
         self.visible = art3d.Line3DCollection([], zorder=_Z_VISIBLE)
         self.hidden = art3d.Line3DCollection([], zorder=_Z_HIDDEN, linestyle=(0, (2.0, 1.6)))
-        self.visible.set_capstyle("round")
+        self.visible.set_capstyle("butt")  # pieces meet end to end: no darker beads at joints
         ax.add_collection3d(self.visible, autolim=False)
         ax.add_collection3d(self.hidden, autolim=False)
 

@@ -217,6 +217,9 @@ class _Explorer:
         self.render = "none" if self.static else render
         self._holding = False
         self.error = None
+        self._error = None
+        self._image = None
+        self.widget = None
         if self.static:
             self._w = None
         else:
@@ -269,13 +272,16 @@ class _Explorer:
 
     # ---- updating -----------------------------------------------------------------------
     def _on_change(self, change=None):
-        if self._holding:
-            return
+        if not self._holding:
+            self._guarded(self.update)
+
+    def _guarded(self, action):
+        """Run a callback; show its traceback in the error area instead of losing it."""
         if self.static:  # no widgets: a notebook cell set the value, let errors surface there
-            self.update()
+            action()
             return
         try:
-            self.update()
+            action()
         except Exception:
             self._show_error(traceback.format_exc())
 
@@ -502,6 +508,9 @@ class EulerExplorer(_Explorer):
         return np.radians([s.value for s in self.sliders])
 
     def _on_sequence(self, change):
+        self._guarded(self._adapt_to_sequence)
+
+    def _adapt_to_sequence(self):
         """Adapt the middle slider's range to the new sequence, keeping the values valid."""
         seq = self.sequence
         mid = self.sliders[1]
@@ -519,7 +528,7 @@ class EulerExplorer(_Explorer):
                 s.description = name
         finally:
             self._holding = False
-        self._on_change(change)
+        self.update()
 
     def _compute_and_move(self):
         seq, frame = self.sequence, self.frame
@@ -712,13 +721,13 @@ class AxisAngleExplorer(_Explorer):
             f"<div>k̂ = ({_fmt(k[0])}, {_fmt(k[1])}, {_fmt(k[2])}), φ = {_fmt(phi_deg, 2)}°</div>",
         )
         self._set_html(self._matrix_html, matrix_html(R))
-        ev_txt = ", ".join(
-            f"{_fmt(z.real)} {'+' if z.imag >= 0 else '−'} {_fmt(abs(z.imag))}i"
-            for z in self.eigenvalues
-        )
+        lam = self.eigenvalues
         self._set_html(
             self._eig_html,
-            f"<div>eigenvalues: {ev_txt}<br>= 1, cos φ ± i sin φ = 1, e<sup>±iφ</sup></div>",
+            "<div>eigenvalues of R (computed): "
+            f"λ<sub>1</sub> = {_fmt(lam[0].real)}, "
+            f"λ<sub>2,3</sub> = {_fmt(lam[1].real)} ± {_fmt(abs(lam[1].imag))}i<br>"
+            "expected: 1 and cos φ ± i sin φ = e<sup>±iφ</sup></div>",
         )
         self._set_html(
             self._q_html,

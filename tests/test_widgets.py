@@ -329,6 +329,14 @@ def test_errors_in_a_callback_are_shown_in_the_explorer(factory, monkeypatch):
     assert ex._error.value == "" and ex.error is None
 
 
+def test_errors_after_a_sequence_change_are_shown_too(monkeypatch):
+    ex = W.euler_explorer()
+    monkeypatch.setattr(ex.scene, "update", lambda R: 1 / 0)
+    ex.sequence = "ZYZ"
+    assert "ZeroDivisionError" in ex._error.value
+    assert ex.sliders[1].min == 0  # the range was still adapted
+
+
 @pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)
 def test_explorer_displays_as_its_widget_with_a_png_thumbnail(factory):
     ex = factory()
