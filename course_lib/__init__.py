@@ -90,7 +90,7 @@ from .rotation import (
 
 __version__ = "0.1.0"
 
-_LAZY = ("symbolic", "plotting", "dice", "widgets", "animation", "exercises")
+_LAZY = ("symbolic", "plotting", "dice", "widgets", "animation", "exercises", "nbtools")
 
 __all__ = [
     "ORTHONORMALITY_TOL",

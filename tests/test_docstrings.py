@@ -8,7 +8,7 @@ import pytest
 
 import course_lib
 
-MODULES = ["rotation", "position", "axis_angle", "euler", "quaternion", "symbolic"]
+MODULES = ["rotation", "position", "axis_angle", "euler", "quaternion", "symbolic", "nbtools"]
 
 
 @pytest.mark.parametrize("name", MODULES)
