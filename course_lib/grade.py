@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import concurrent.futures
 import csv
 import json
 import os
@@ -636,6 +637,20 @@ def collect(args_paths):
     return files, problems
 
 
+def _run_async(make_coroutine):
+    """Run a coroutine to completion, also when this thread already runs an event loop.
+
+    ``main()`` may be called from a Jupyter cell or from a test that runs Playwright, where
+    ``asyncio.run`` refuses to start; the grading loop then runs in a worker thread of its own.
+    """
+    try:
+        asyncio.get_running_loop()
+    except RuntimeError:
+        return asyncio.run(make_coroutine())
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        return pool.submit(lambda: asyncio.run(make_coroutine())).result()
+
+
 def main(argv=None) -> int:
     """Command line entry point; returns the exit status."""
     parser = argparse.ArgumentParser(
@@ -678,7 +693,7 @@ def main(argv=None) -> int:
 
     try:
         results = (
-            asyncio.run(grade_all(files, args.timeout, args.jobs, args.memory, on_done, log))
+            _run_async(lambda: grade_all(files, args.timeout, args.jobs, args.memory, on_done, log))
             if files
             else []
         )

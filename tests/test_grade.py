@@ -5,6 +5,7 @@ notebook in one folder, graded by one ``python -m course_lib.grade`` command wit
 and a short ``--timeout``; each test then looks at its own submission in the JSON report.
 """
 
+import asyncio
 import copy
 import csv
 import hashlib
@@ -367,6 +368,20 @@ def test_a_file_that_is_not_a_notebook_is_a_clear_error(tmp_path, capsys, conten
     assert message in capsys.readouterr().err
     assert bad.read_bytes() == content
     assert json.loads((tmp_path / "g.json").read_text()) == {"submissions": []}
+
+
+def test_the_grader_also_runs_inside_a_running_event_loop(tmp_path, capsys):
+    """As in a Jupyter cell, or after a test that drives Playwright's event loop."""
+    bad = tmp_path / "00_bad.ipynb"
+    bad.write_bytes(b"this is an essay, not a notebook")
+
+    async def a_notebook_cell():
+        return grade.main([str(bad)])
+
+    assert asyncio.run(a_notebook_cell()) == 1
+    err = capsys.readouterr().err
+    assert "is not valid JSON" in err
+    assert "asyncio.run() cannot be called" not in err
 
 
 def test_a_missing_file_is_a_clear_error(tmp_path, capsys):

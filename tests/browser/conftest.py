@@ -46,13 +46,13 @@ def _skip_or_fail(reason: str) -> None:
     pytest.skip(reason)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def browser_report():
     """Lines for the "browser test" section of the terminal summary."""
     return _REPORT
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def chromium_executable():
     path = find_chromium()
     if path is None:
@@ -60,7 +60,7 @@ def chromium_executable():
     return path
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def playwright_api(chromium_executable):
     try:
         sync_api = importlib.import_module("playwright.sync_api")
@@ -74,7 +74,7 @@ def playwright_api(chromium_executable):
     manager.stop()
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def scratch_dir(chromium_executable):
     """The run's scratch folder; at the end, fail if a process that names it is still alive."""
     path = Path(tempfile.mkdtemp(prefix="course-browser-"))
@@ -92,7 +92,7 @@ def scratch_dir(chromium_executable):
         pytest.fail("the browser test left processes behind (now killed):\n" + "\n".join(leftovers))
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def jupyter_server(scratch_dir):
     """JupyterLab on 127.0.0.1 (random port and token), root_dir holding copies of notebooks/."""
     server = JupyterServer(scratch_dir)
@@ -107,7 +107,7 @@ def jupyter_server(scratch_dir):
         server.stop()
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def browser_context(playwright_api, chromium_executable, scratch_dir):
     context = launch_chromium(playwright_api, chromium_executable, scratch_dir / "chromium-profile")
     try:
