@@ -8,6 +8,8 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 export MPLBACKEND ?= Agg
 export PIP_DISABLE_PIP_VERSION_CHECK = 1
+# JupyterLab refuses to run as root unless told to (containers, CI machines).
+LAB_ARGS ?= $(if $(filter 0,$(shell id -u)),--allow-root,)
 
 .PHONY: help setup setup-test lab test test-lib test-notebooks test-browser lint format bench clean
 
@@ -38,7 +40,7 @@ setup-test: $(VENV)/.setup-test-done
 
 lab: setup
 	@echo ">>> opening JupyterLab on notebooks/00_start_here.ipynb (stop it with Ctrl-C)"
-	MPLBACKEND= $(BIN)/jupyter lab notebooks/00_start_here.ipynb
+	env -u MPLBACKEND $(BIN)/jupyter lab $(LAB_ARGS) notebooks/00_start_here.ipynb
 
 test: setup-test
 	@echo ">>> lint (ruff)"
