@@ -1,5 +1,6 @@
 """The exercise framework: registry, check(), comparison helpers, seeded inputs, nb00."""
 
+import doctest
 import subprocess
 import sys
 
@@ -298,6 +299,94 @@ def test_describe_call_shortens_arrays():
     assert ex.describe_call("f", 0.5, np.zeros(20), k="XYZ") == (
         "f(0.5, array of shape (20,), k='XYZ')"
     )
+
+
+# ---- known-mistake helpers: as_array, as_number, same ---------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("got", "shape", "expected"),
+    [
+        ([1, 2, 3], None, [1.0, 2.0, 3.0]),
+        ((1, 2, 3), (3,), [1.0, 2.0, 3.0]),
+        (np.eye(3, dtype=int), (3, 3), np.eye(3)),
+        (2.5, (), 2.5),
+        (np.float32(0.5), None, 0.5),
+    ],
+)
+def test_as_array_returns_a_float_array_of_the_asked_shape(got, shape, expected):
+    arr = ex.as_array(got, shape)
+    assert isinstance(arr, np.ndarray) and arr.dtype == float
+    assert np.array_equal(arr, expected) and arr.shape == np.shape(expected)
+
+
+@pytest.mark.parametrize(
+    ("got", "shape"),
+    [
+        (None, None),
+        (None, ()),
+        (np.sin, None),
+        (lambda x: x, None),
+        ([[1, 2], [3]], None),
+        ("abc", None),
+        (1 + 2j, None),
+        ({"a": 1}, None),
+        ([1, 2, 3], (4,)),
+        ([1, 2, 3], (3, 1)),
+        (np.eye(3), (3,)),
+        (1.0, (1,)),
+    ],
+)
+def test_as_array_gives_none_for_a_missing_non_numeric_or_misshapen_answer(got, shape):
+    assert ex.as_array(got, shape) is None
+
+
+@pytest.mark.parametrize(
+    ("got", "expected"),
+    [(0.5, 0.5), (-3, -3.0), (np.float32(0.25), 0.25), (np.int64(2), 2.0), (np.array(1.5), 1.5)],
+)
+def test_as_number_returns_a_python_float(got, expected):
+    value = ex.as_number(got)
+    assert type(value) is float and value == expected
+
+
+@pytest.mark.parametrize(
+    "got", [None, [0.5], np.array([0.5]), np.array([[0.5]]), [], "abc", 1 + 2j, np.cos]
+)
+def test_as_number_gives_none_unless_the_answer_is_a_single_number(got):
+    assert ex.as_number(got) is None
+
+
+@pytest.mark.parametrize(
+    ("got", "value", "kwargs", "expected"),
+    [
+        ([0.0, 1.0], [0.0, 1.0 + 1e-12], {}, True),
+        ([0.0, 1.0], [0.0, 1.0 + 1e-6], {}, False),
+        ([0.0, 1.0], [0.0, 1.0 + 1e-6], {"atol": 1e-5}, True),
+        (100.0, 100.001, {}, False),
+        (100.0, 100.001, {"rtol": 1e-4}, True),
+        (course_lib.rot_x(0.3).tolist(), course_lib.rot_x(0.3), {}, True),
+        (None, 0.0, {}, False),
+        (np.cos, 1.0, {}, False),
+        ("abc", 1.0, {}, False),
+        ([1.0, 1.0], 1.0, {}, False),
+        ([1.0, 2.0, 3.0], [1.0, 2.0], {}, False),
+        ([np.nan, 1.0], [np.nan, 1.0], {}, False),
+    ],
+)
+def test_same_compares_within_the_tolerances_without_broadcasting(got, value, kwargs, expected):
+    assert ex.same(got, value, **kwargs) is expected
+
+
+@pytest.mark.parametrize("name", ["as_array", "as_number", "same"])
+def test_known_mistake_helpers_are_public_and_their_examples_run(name):
+    fn = getattr(ex, name)
+    assert name in ex.__all__ and f"``{name}(" in ex.__doc__
+    runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
+    tests = doctest.DocTestFinder().find(fn, name, globs={"np": np, name: fn})
+    results = [runner.run(test) for test in tests]
+    assert sum(r.attempted for r in results) == 1
+    assert sum(r.failed for r in results) == 0
 
 
 # ---- seeded random inputs -------------------------------------------------------------------

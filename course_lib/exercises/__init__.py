@@ -110,18 +110,27 @@ API
     ``hint_fn(index, got, expected) -> str | None`` adds a hint for the first wrong entry.
 ``expect_equal(got, expected, what)``, ``expect_rotation_matrix(got, what, tol=1e-6)``
     Strings / ints / bools; any valid rotation matrix.
+``as_array(got, shape=None)``, ``as_number(got)``, ``same(got, value, atol=1e-9, rtol=0.0)``
+    For testing an answer against a known mistake before the ``expect_*`` check: ``got`` as a
+    float array (None if it is None, a function, not numeric or of another shape), as a float
+    (None unless it is a single number), and whether it equals ``value`` (``np.allclose``
+    without broadcasting; False for None or another shape). None and False, not
+    :class:`Failed`: the ``expect_*`` check that follows explains a malformed answer.
 ``rng(seed=None)``, ``random_angles(n=None, low=-pi, high=pi)``, ``random_unit_vectors(n=None)``,
 ``random_rotations(n=None)``
     Seeded random inputs (one generator per exercise, seeded from its id).
 """
 
 from ._compare import (
+    as_array,
+    as_number,
     call_with,
     describe_call,
     expect_close,
     expect_equal,
     expect_matrix,
     expect_rotation_matrix,
+    same,
 )
 from ._notebook import check
 from ._random import random_angles, random_rotations, random_unit_vectors, rng
@@ -142,6 +151,8 @@ __all__ = [
     "Result",
     "StudentError",
     "all_exercises",
+    "as_array",
+    "as_number",
     "call_with",
     "check",
     "describe_call",
@@ -156,4 +167,5 @@ __all__ = [
     "random_unit_vectors",
     "rng",
     "run_test",
+    "same",
 ]

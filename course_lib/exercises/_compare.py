@@ -75,6 +75,95 @@ def call_with(answer: Any, *args: Any, **kwargs: Any) -> Any:
         raise StudentError(call, exc) from exc
 
 
+def as_array(got: Any, shape: tuple[int, ...] | None = None) -> np.ndarray | None:
+    """The student's value as a float array, or None when it is not one.
+
+    Meant for testing an answer against a known mistake before the ``expect_*`` check, which
+    then explains what is wrong with a value that is not an array of the right shape.
+
+    Parameters
+    ----------
+    got : any
+        What the student's code produced.
+    shape : tuple of int, optional
+        The shape the array must have.
+
+    Returns
+    -------
+    ndarray or None
+        ``np.asarray(got, dtype=float)``; None when ``got`` is None or a function, when NumPy
+        cannot convert it to floats (a ragged list, a word, a Python complex number), or when
+        its shape is not ``shape``.
+
+    Examples
+    --------
+    >>> as_array([1, 2, 3], shape=(3,))
+    array([1., 2., 3.])
+    """
+    if got is None or (callable(got) and not isinstance(got, np.ndarray)):
+        return None
+    try:
+        arr = np.asarray(got, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if shape is not None and arr.shape != tuple(shape):
+        return None
+    return arr
+
+
+def as_number(got: Any) -> float | None:
+    """The student's value as a float, or None when it is not a single number.
+
+    Parameters
+    ----------
+    got : any
+        What the student's code produced.
+
+    Returns
+    -------
+    float or None
+        ``got`` as a float when :func:`as_array` makes a 0-dimensional array of it (a Python
+        or NumPy number); None otherwise, also for a list or an array of one entry.
+
+    Examples
+    --------
+    >>> as_number(np.float32(0.5))
+    0.5
+    """
+    arr = as_array(got, shape=())
+    return None if arr is None else float(arr)
+
+
+def same(got: Any, value: Any, atol: float = 1e-9, rtol: float = 0.0) -> bool:
+    r"""Whether the student's value is ``value``, within the tolerances.
+
+    True when :func:`as_array` turns ``got`` into an array of the shape of ``value`` whose
+    entries all satisfy :math:`|g - v| \le \mathrm{atol} + \mathrm{rtol}\,|v|`
+    (``np.allclose``, without broadcasting); False for None, for another shape and for NaN.
+
+    Parameters
+    ----------
+    got : any
+        What the student's code produced.
+    value : array_like
+        The value to compare with, e.g. a known mistake.
+    atol, rtol : float
+        Absolute and relative tolerance.
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> same([0.0, 1.0], [0.0, 1.0 + 1e-12])
+    True
+    """
+    expected = np.asarray(value, dtype=float)
+    arr = as_array(got, shape=expected.shape)
+    return arr is not None and bool(np.allclose(arr, expected, atol=atol, rtol=rtol))
+
+
 def _as_numeric(got: Any, what: str, expected: np.ndarray, atol: float, require_ndarray: bool):
     """The student's value as a float (or complex) array, or Failed saying why it is not one."""
     if got is None:
@@ -289,10 +378,13 @@ def expect_rotation_matrix(got: Any, what: str, tol: float = 1e-6) -> np.ndarray
 
 __all__ = [
     "StudentError",
+    "as_array",
+    "as_number",
     "call_with",
     "describe_call",
     "expect_close",
     "expect_equal",
     "expect_matrix",
     "expect_rotation_matrix",
+    "same",
 ]

@@ -15,6 +15,7 @@ import course_lib
 
 from . import (
     Failed,
+    as_array,
     call_with,
     describe_call,
     exercise,
@@ -111,11 +112,8 @@ def check_phi_example2_deg(answer):
 
 
 def _axis_check(got, k, what, atol):
-    try:
-        arr = None if got is None or callable(got) else np.asarray(got, dtype=float)
-    except (TypeError, ValueError):
-        arr = None
-    if arr is not None and arr.shape == (3,) and np.all(np.isfinite(arr)):
+    arr = as_array(got, shape=(3,))
+    if arr is not None and np.all(np.isfinite(arr)):
         n = float(np.linalg.norm(arr))
         if n > 1e-12 and not np.isclose(n, 1.0, atol=atol):
             if np.allclose(arr / n, k, atol=atol):

@@ -14,6 +14,7 @@ import course_lib
 
 from . import (
     Failed,
+    as_array,
     call_with,
     describe_call,
     exercise,
@@ -21,6 +22,7 @@ from . import (
     expect_matrix,
     random_angles,
     random_unit_vectors,
+    same,
 )
 
 EXAMPLE2_AXIS = np.array([-1.0, -1.0, 2.0]) / np.sqrt(6.0)
@@ -51,7 +53,7 @@ def _rodrigues_hint(q, k, phi):
 
     def hint(index, got, expected):
         for text, wrong in variants.items():
-            if got.shape == wrong.shape and np.allclose(got, wrong, atol=1e-9):
+            if same(got, wrong, atol=1e-9, rtol=1e-5):
                 return text
         return "Q' = Q cos(phi) + (k x Q) sin(phi) + (1 - cos(phi)) (k . Q) k"
 
@@ -140,11 +142,8 @@ def check_axis_at_pi(answer):
         R = course_lib.matrix_from_axis_angle(k, np.pi)
         what = describe_call("axis_at_pi", R)
         got = call_with(answer, R)
-        try:
-            arr = np.asarray(got, dtype=float)
-        except (TypeError, ValueError):
-            arr = None
-        if arr is not None and arr.shape == (3,) and np.all(np.isfinite(arr)):
+        arr = as_array(got, shape=(3,))
+        if arr is not None and np.all(np.isfinite(arr)):
             n = float(np.linalg.norm(arr))
             if n > 1e-12 and not np.isclose(n, 1.0, atol=1e-9) and abs(abs(arr @ k) - n) < 1e-8:
                 raise Failed(
@@ -153,7 +152,7 @@ def check_axis_at_pi(answer):
                 )
             if arr @ k < 0:  # a half turn about -k is the same rotation: accept either sign
                 k = -k
-        elif arr is not None and arr.shape == (3,) and k[0] == 0.0:
+        elif arr is not None and k[0] == 0.0:
             raise Failed(
                 f"{what} contains NaN or inf - for this axis the first column of (R + U)/2 is "
                 "zero; pick the column with the largest diagonal entry instead"

@@ -24,6 +24,7 @@ from . import (
     expect_matrix,
     random_angles,
     random_rotations,
+    same,
 )
 
 # ------------------------------------------------------------------------------------------
@@ -63,11 +64,7 @@ def check_successive(answer):
     for R1, R2 in zip(R1s, R2s):
         got = call_with(answer, R1, R2)
         what = describe_call("successive", R1, R2)
-        try:
-            arr = np.asarray(got, dtype=float)
-        except (TypeError, ValueError):
-            arr = None
-        if arr is not None and arr.shape == (3, 3) and np.allclose(arr, R2 @ R1, atol=1e-9):
+        if same(got, R2 @ R1, atol=1e-9, rtol=1e-5):
             raise Failed(
                 f"{what} returned R2 @ R1. The second rotation is about the moved axes of "
                 "{B1}, so it is post-multiplied: A_B R = A_B1 R @ B1_B R = R1 @ R2 (R2 @ R1 "
@@ -136,16 +133,7 @@ def check_compose(answer):
         shown = [(a, round(float(t), 4)) for a, t in steps]
         what = f"compose({shown})"
         got = call_with(answer, list(steps))
-        try:
-            arr = np.asarray(got, dtype=float)
-        except (TypeError, ValueError):
-            arr = None
-        if (
-            len(steps) > 1
-            and arr is not None
-            and arr.shape == (3, 3)
-            and np.allclose(arr, _steps_matrix(steps, "space"), atol=1e-9)
-        ):
+        if len(steps) > 1 and same(got, _steps_matrix(steps, "space"), atol=1e-9, rtol=1e-5):
             raise Failed(
                 f"{what} multiplied in the reverse order (each new rotation on the left). "
                 "About the moving axes every new rotation is multiplied on the right: "

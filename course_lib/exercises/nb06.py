@@ -14,6 +14,8 @@ import course_lib
 
 from . import (
     Failed,
+    as_array,
+    as_number,
     call_with,
     describe_call,
     exercise,
@@ -90,11 +92,8 @@ def check_xyz_matrix(answer):
         got = call_with(answer, *t)
         what = describe_call("xyz_matrix", *t)
         expected = course_lib.matrix_from_euler(t, "XYZ", "body")
-        try:
-            arr = np.asarray(got, dtype=float)
-        except (TypeError, ValueError):
-            arr = None
-        if arr is not None and arr.shape == (3, 3) and not np.allclose(arr, expected):
+        arr = as_array(got, shape=(3, 3))
+        if arr is not None and not np.allclose(arr, expected):
             if np.allclose(arr, course_lib.matrix_from_euler(t, "XYZ", "space")):
                 raise Failed(
                     f"{what} is Rz(t3) Ry(t2) Rx(t1), the space-fixed X-Y-Z matrix. Rotations "
@@ -156,7 +155,15 @@ def _diagnose_inverse(got, R, sequence, what):
             )
 
 
-def _check_inverse(answer, name, sequence, cases):
+def _check_inverse(answer, name, sequence, lecture_label, lecture_angles):
+    """Test an inverse on the lecture's example, Example 2 and random regular rotations."""
+    cases = [
+        (lecture_label, course_lib.matrix_from_euler(lecture_angles, sequence)),
+        ("Example 2", _example2()),
+    ]
+    cases += [
+        (f"random R no. {n + 1}", R) for n, R in enumerate(_regular_rotations(6, sequence, 1e-2))
+    ]
     for label, R in cases:
         got = call_with(answer, R)
         what = f"{name}({label})"
@@ -169,12 +176,7 @@ def _check_inverse(answer, name, sequence, cases):
 
 @exercise("06-2", "xyz_inverse", points=3, title="X-Y-Z angles from R, the '+' root")
 def check_xyz_inverse(answer):
-    lecture = course_lib.matrix_from_euler(LECTURE_XYZ, "XYZ")
-    cases = [("R of (60°, 45°, -75°)", lecture), ("Example 2", _example2())]
-    cases += [
-        (f"random R no. {n + 1}", R) for n, R in enumerate(_regular_rotations(6, "XYZ", 1e-2))
-    ]
-    _check_inverse(answer, "xyz_inverse", "XYZ", cases)
+    _check_inverse(answer, "xyz_inverse", "XYZ", "R of (60°, 45°, -75°)", LECTURE_XYZ)
     return "xyz_inverse returns the '+' root; the other one is (t1 + pi, pi - t2, t3 + pi)"
 
 
@@ -184,12 +186,7 @@ def check_xyz_inverse(answer):
 
 @exercise("06-3", "zyz_inverse", points=3, title="Z-Y-Z angles from R, the '+' root")
 def check_zyz_inverse(answer):
-    lecture = course_lib.matrix_from_euler(LECTURE_ZYZ, "ZYZ")
-    cases = [("R of (30°, 60°, 90°)", lecture), ("Example 2", _example2())]
-    cases += [
-        (f"random R no. {n + 1}", R) for n, R in enumerate(_regular_rotations(6, "ZYZ", 1e-2))
-    ]
-    _check_inverse(answer, "zyz_inverse", "ZYZ", cases)
+    _check_inverse(answer, "zyz_inverse", "ZYZ", "R of (30°, 60°, 90°)", LECTURE_ZYZ)
     return "zyz_inverse returns the '+' root; the other one is (t1 + pi, -t2, t3 + pi)"
 
 
@@ -201,10 +198,7 @@ def check_zyz_inverse(answer):
 def check_theta2_deg(answer):
     plus, minus = np.degrees(course_lib.euler_from_matrix(_example2(), "XYZ", both=True))
     zyz = np.degrees(course_lib.euler_from_matrix(_example2(), "ZYZ"))
-    try:
-        value = float(np.asarray(answer, dtype=float))
-    except (TypeError, ValueError):
-        value = None
+    value = as_number(answer)
     if value is not None:
         from_slide = np.degrees(course_lib.euler_from_matrix(EXAMPLE2_SLIDE, "XYZ"))[1]
         if abs(value + plus[1]) < 1e-3:

@@ -13,6 +13,8 @@ import course_lib
 
 from . import (
     Failed,
+    as_array,
+    as_number,
     call_with,
     describe_call,
     exercise,
@@ -48,11 +50,8 @@ def check_space_xyz(answer):
         got = call_with(answer, *t)
         what = describe_call("space_xyz", *t)
         expected = course_lib.matrix_from_euler(t, "XYZ", "space")
-        try:
-            arr = np.asarray(got, dtype=float)
-        except (TypeError, ValueError):
-            arr = None
-        if arr is not None and arr.shape == (3, 3) and not np.allclose(arr, expected):
+        arr = as_array(got, shape=(3, 3))
+        if arr is not None and not np.allclose(arr, expected):
             if np.allclose(arr, course_lib.matrix_from_euler(t, "XYZ", "body")):
                 raise Failed(
                     f"{what} is Rx(t1) Ry(t2) Rz(t3), the body-fixed X-Y-Z matrix. A rotation "
@@ -90,10 +89,7 @@ def check_r21_value(answer):
     s1, s2, s3 = np.sin(LECTURE_ANGLES)
     slide = c2 * (c1 * s3 + s1 * s2 * (1 - c3))
     final = course_lib.matrix_from_euler(LECTURE_ANGLES, "XYZ", "space")
-    try:
-        value = float(np.asarray(answer, dtype=float))
-    except (TypeError, ValueError):
-        value = None
+    value = as_number(answer)
     if value is not None and abs(value - expected) > 6e-5:
         if abs(value - slide) < 1e-4:
             raise Failed(

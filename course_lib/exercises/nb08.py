@@ -19,6 +19,8 @@ import course_lib
 
 from . import (
     Failed,
+    as_array,
+    as_number,
     call_with,
     describe_call,
     exercise,
@@ -27,6 +29,7 @@ from . import (
     random_angles,
     random_rotations,
     random_unit_vectors,
+    same,
 )
 
 #: Example 2: 90 degrees about (-1, -1, 2)/sqrt(6).
@@ -39,20 +42,10 @@ HALF_TURN_AXIS = np.array([2.0, -1.0, 2.0]) / 3.0
 
 
 def _as_vector(got, what, size):
-    """``got`` as a float vector of ``size`` entries, or Failed saying why it is not one."""
+    """``got`` as a float vector of ``size`` entries, None if it is not one, Failed if None."""
     if got is None:
         raise Failed(f"{what} is None - did you forget the `return`?")
-    try:
-        arr = np.asarray(got, dtype=float)
-    except (TypeError, ValueError):
-        return None  # let expect_close explain what is wrong with it
-    if arr.shape != (size,):
-        return None
-    return arr
-
-
-def _same(a, b, atol=1e-9):
-    return a is not None and bool(np.allclose(a, b, atol=atol, rtol=0.0))
+    return as_array(got, shape=(size,))  # None: expect_close explains what is wrong with it
 
 
 # --------------------------------------------------------------------------------------------
@@ -69,24 +62,24 @@ def check_eps_from_axis_angle(answer):
         what = describe_call("eps_from_axis_angle", k, phi)
         expected = np.concatenate([[math.cos(phi / 2)], k * math.sin(phi / 2)])
         arr = _as_vector(got, what, 4)
-        if _same(arr, expected):
+        if same(arr, expected):
             continue
         if arr is None and np.shape(got) == (3,):
             raise Failed(
                 f"{what} returned 3 numbers; Euler parameters are 4: the scalar "
                 "eps0 = cos(phi/2) first, then the vector eps = k sin(phi/2)"
             )
-        if _same(arr, np.concatenate([[math.cos(phi)], k * math.sin(phi)])):
+        if same(arr, np.concatenate([[math.cos(phi)], k * math.sin(phi)])):
             raise Failed(
                 f"{what}: you used the full angle phi; Euler parameters use the half angle, "
                 "eps0 = cos(phi/2) and eps = k sin(phi/2)"
             )
-        if _same(arr, np.concatenate([k * math.sin(phi / 2), [math.cos(phi / 2)]])):
+        if same(arr, np.concatenate([k * math.sin(phi / 2), [math.cos(phi / 2)]])):
             raise Failed(
                 f"{what}: the scalar part is last; the course writes it first, "
                 "(eps0, eps1, eps2, eps3) = (cos(phi/2), k sin(phi/2))"
             )
-        if _same(arr, np.concatenate([[math.sin(phi / 2)], k * math.cos(phi / 2)])):
+        if same(arr, np.concatenate([[math.sin(phi / 2)], k * math.cos(phi / 2)])):
             raise Failed(f"{what}: cos and sin are swapped: eps0 = cos(phi/2), eps = k sin(phi/2)")
         expect_close(got, expected, what, atol=1e-9)
     return "eps_from_axis_angle gives (cos(phi/2), k sin(phi/2)), e.g. Example 2's (0.7071, ...)"
@@ -145,10 +138,7 @@ def check_eps0_xyz(answer):
     body = course_lib.matrix_from_euler(angles, "XYZ", "body")
     space = course_lib.matrix_from_euler(angles, "XYZ", "space")
     expected = float(course_lib.euler_parameters_from_matrix(body)[0])  # 0.75125
-    try:
-        value = float(answer)
-    except (TypeError, ValueError):
-        value = None
+    value = as_number(answer)
     if value is not None:
         e0_space = float(course_lib.euler_parameters_from_matrix(space)[0])
         if math.isclose(value, e0_space, abs_tol=1e-4):
@@ -210,14 +200,14 @@ def check_eps_from_matrix(answer):
                 "1 + 2 r_ii - tr R (= 4 eps_m^2), start from the largest, and get the others "
                 "from r_kj - r_jk = 4 eps0 eps_i and r_ij + r_ji = 4 eps_i eps_j"
             )
-        if abs(expected[0]) < 1e-12 and _same(arr, -expected):
+        if abs(expected[0]) < 1e-12 and same(arr, -expected):
             continue  # at phi = pi both signs have eps0 = 0: either is right
-        if arr is not None and _same(arr, -expected):
+        if same(arr, -expected):
             raise Failed(
                 f"{what}: you returned -eps; it is the same rotation, but the course picks "
                 "eps0 >= 0 - multiply all four by -1 when eps0 < 0"
             )
-        if arr is not None and label.startswith("phi = pi") and not _same(arr, expected, 1e-6):
+        if arr is not None and label.startswith("phi = pi") and not same(arr, expected, atol=1e-6):
             raise Failed(
                 f"{what}: wrong near or at phi = pi (largest error "
                 f"{np.max(np.abs(arr - expected)):.2g}). Dividing by 4 eps0 loses accuracy as "

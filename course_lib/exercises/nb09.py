@@ -17,25 +17,23 @@ import numpy as np
 
 import course_lib
 
-from . import Failed, call_with, describe_call, exercise, expect_close, rng
+from . import (
+    Failed,
+    as_array,
+    as_number,
+    call_with,
+    describe_call,
+    exercise,
+    expect_close,
+    rng,
+    same,
+)
 
 EXAMPLE2_Q = np.array(
     [1 / math.sqrt(2), -1 / (2 * math.sqrt(3)), -1 / (2 * math.sqrt(3)), 1 / math.sqrt(3)]
 )
 _I, _J, _K = np.eye(4)[1], np.eye(4)[2], np.eye(4)[3]
 _ONE = np.eye(4)[0]
-
-
-def _vector(got, size):
-    try:
-        arr = np.asarray(got, dtype=float)
-    except (TypeError, ValueError):
-        return None
-    return arr if arr.shape == (size,) else None
-
-
-def _same(a, b, atol=1e-9):
-    return a is not None and bool(np.allclose(a, b, atol=atol, rtol=0.0))
 
 
 def _unit(x):
@@ -77,11 +75,11 @@ def check_qmul(answer):
         expected = course_lib.quaternion_multiply(p, q)
         label = (names.get(tuple(p)), names.get(tuple(q)))
         what = f"qmul({label[0]}, {label[1]})" if None not in label else describe_call("qmul", p, q)
-        arr = _vector(got, 4)
-        if _same(arr, expected):
+        arr = as_array(got, shape=(4,))
+        if same(arr, expected):
             continue
         for key, variant in _product_variants(p, q).items():
-            if _same(arr, variant):
+            if same(arr, variant):
                 raise Failed(
                     f"{what}: {_PRODUCT_HINTS[key]}\n  expected: {np.round(expected, 4)}\n"
                     f"  got:      {np.round(arr, 4)}"
@@ -104,21 +102,22 @@ def check_rotate(answer):
         got = call_with(answer, q, v)
         what = describe_call("rotate", q, v)
         expected = course_lib.quaternion_rotate(q, v)
-        arr = _vector(got, 3)
-        if _same(arr, expected):
+        arr = as_array(got, shape=(3,))
+        if same(arr, expected):
             continue
-        if _vector(got, 4) is not None and _same(np.asarray(got, dtype=float)[1:], expected):
+        whole = as_array(got, shape=(4,))
+        if whole is not None and same(whole[1:], expected):
             raise Failed(
                 f"{what} returned the whole quaternion Q p Q-bar (4 numbers); its scalar part "
                 "is 0 - return only the vector part, [1:]"
             )
-        if _same(arr, v):
+        if same(arr, v):
             raise Failed(
                 f"{what} returned v unchanged: Q Q-bar p = p for a unit Q (erratum E22); the "
                 "vector goes in the middle, Q p Q-bar"
             )
         inverse = course_lib.quaternion_rotate(course_lib.quaternion_conjugate(q), v)
-        if _same(arr, inverse):
+        if same(arr, inverse):
             raise Failed(
                 f"{what}: this is Q-bar p Q, the inverse rotation (by -phi); use Q p Q-bar"
             )
@@ -133,10 +132,7 @@ def check_rotate(answer):
 @exercise("09-3", "angle_deg", points=1, title="the rotation angle of Example 2's quaternion")
 def check_angle_deg(answer):
     expected = 90.0
-    try:
-        value = float(answer)
-    except (TypeError, ValueError):
-        value = None
+    value = as_number(answer)
     if value is not None:
         if math.isclose(value, 45.0, abs_tol=1e-2):
             raise Failed(
@@ -165,21 +161,21 @@ def check_q_zyz(answer):
     qa, qb, qc = _simple_q("Z", 30), _simple_q("Y", 60), _simple_q("Z", 90)
     mul = course_lib.quaternion_multiply
     expected = mul(mul(qa, qb), qc)  # (sqrt3/4, 1/4, sqrt3/4, 3/4)
-    arr = _vector(answer, 4)
-    if arr is not None and not _same(arr, expected, 1e-4):
-        if _same(arr, mul(mul(qc, qb), qa), 1e-4):
+    arr = as_array(answer, shape=(4,))
+    if arr is not None and not same(arr, expected, atol=1e-4):
+        if same(arr, mul(mul(qc, qb), qa), atol=1e-4):
             raise Failed(
                 "q_zyz is Q_z(90°) Q_y(60°) Q_z(30°), the space-fixed order; body-fixed "
                 "rotations multiply on the right, like the matrices: Q = Q_z(30°) Q_y(60°) "
                 "Q_z(90°)"
             )
-        if _same(arr, -expected, 1e-4):
+        if same(arr, -expected, atol=1e-4):
             raise Failed("q_zyz is -Q: the same rotation, but the course picks q0 >= 0")
         full = [
             np.concatenate([[math.cos(math.radians(d))], np.eye(3)[i] * math.sin(math.radians(d))])
             for i, d in ((2, 30), (1, 60), (2, 90))
         ]
-        if _same(arr, mul(mul(full[0], full[1]), full[2]), 1e-4):
+        if same(arr, mul(mul(full[0], full[1]), full[2]), atol=1e-4):
             raise Failed("q_zyz: each factor must use the half angle, Q = (cos(t/2), k sin(t/2))")
     expect_close(answer, expected, "q_zyz", atol=1e-4, rtol=0.0)
     return "q_zyz = (sqrt3/4, 1/4, sqrt3/4, 3/4) = (0.4330, 0.2500, 0.4330, 0.7500)"

@@ -15,7 +15,7 @@ import numpy as np
 
 import course_lib
 
-from . import Failed, call_with, describe_call, exercise, expect_close, random_angles
+from . import Failed, as_array, call_with, describe_call, exercise, expect_close, random_angles
 
 EXAMPLE2_EPS = np.array(
     [1 / math.sqrt(2), -1 / (2 * math.sqrt(3)), -1 / (2 * math.sqrt(3)), 1 / math.sqrt(3)]
@@ -84,11 +84,8 @@ def check_zyz_deg(answer):
     R = course_lib.matrix_from_euler_parameters(EXAMPLE2_EPS)
     both = np.degrees(course_lib.euler_from_matrix(R, "ZYZ", "body", both=True))
     expected = both[0]  # (174.2315, 48.1897, -95.7685)
-    try:
-        arr = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        arr = None
-    if arr is not None and arr.shape == (3,) and not np.allclose(arr, expected, atol=1e-3):
+    arr = as_array(answer, shape=(3,))
+    if arr is not None and not np.allclose(arr, expected, atol=1e-3):
         if np.allclose(arr, both[1], atol=1e-3):
             raise Failed(
                 "zyz_deg is the other solution, (-5.7685, -48.1897, 84.2315); it gives the same "
@@ -146,11 +143,8 @@ def check_eps_from_zyz(answer):
         what = describe_call("eps_from_zyz", t)
         R = course_lib.matrix_from_euler(t, "ZYZ", "body")
         expected = course_lib.euler_parameters_from_matrix(R)
-        try:
-            arr = np.asarray(got, dtype=float)
-        except (TypeError, ValueError):
-            arr = None
-        if arr is not None and arr.shape == (4,) and not np.allclose(arr, expected, atol=1e-9):
+        arr = as_array(got, shape=(4,))
+        if arr is not None and not np.allclose(arr, expected, atol=1e-9):
             if np.allclose(arr, -expected, atol=1e-9):
                 raise Failed(
                     f"{what} is -eps: the same rotation, but the course picks eps0 >= 0 - "
