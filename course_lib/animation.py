@@ -28,6 +28,7 @@ import numpy as np
 from matplotlib.animation import FuncAnimation
 
 from . import plotting as _plot
+from ._validate import check_frame
 from .plotting import parse_steps, plot_successive_frames, running_matrices
 from .rotation import rot_axis
 
@@ -69,7 +70,7 @@ def animation_frames(steps, frame="body", frames_per_step=12, hold=3):
     ([0, 0, 0, 1, 1], ('row', 1))
     """
     steps = parse_steps(steps)
-    _plot._check_frame(frame)
+    check_frame(frame)
     n = int(frames_per_step)
     if n < 1 or n != frames_per_step:
         raise ValueError(f"frames_per_step must be a positive integer, got {frames_per_step!r}")

@@ -45,7 +45,7 @@ from matplotlib.patches import Rectangle
 from mpl_toolkits.mplot3d import art3d
 
 from . import dice as _dice
-from ._validate import check_rotation_matrix
+from ._validate import check_frame, check_rotation_matrix
 from .rotation import rot_axis
 
 __all__ = [
@@ -172,12 +172,6 @@ def parse_steps(steps):
     return out
 
 
-def _check_frame(frame):
-    if frame not in ("body", "space"):
-        raise ValueError(f"frame must be 'body' or 'space', got {frame!r}")
-    return frame
-
-
 def running_matrices(steps, frame="body"):
     r"""The matrices :math:`U, {}^A_{B_1}R, {}^A_{B_2}R, \dots, {}^A_BR` of successive rotations.
 
@@ -206,7 +200,7 @@ def running_matrices(steps, frame="body"):
     True
     """
     steps = parse_steps(steps)
-    _check_frame(frame)
+    check_frame(frame)
     out = [np.eye(3)]
     for axis, angle in steps:
         S = rot_axis(axis, angle)

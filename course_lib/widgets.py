@@ -55,6 +55,7 @@ import numpy as np
 
 from . import _runtime
 from . import plotting as _plot
+from ._validate import check_frame, check_sequence
 from .axis_angle import matrix_from_axis_angle, rotate_vector
 from .euler import (
     SEQUENCES,
@@ -388,6 +389,11 @@ class _Explorer:
 # Euler angles
 
 
+def _canonical_sequence(sequence):
+    """The library's check of a sequence ("X-Y-Z" -> "XYZ"); same errors as everywhere."""
+    return "".join("XYZ"[i] for i in check_sequence(sequence))
+
+
 def _is_classical(sequence):
     s = sequence.replace("-", "")
     return s[0] == s[2]
@@ -415,11 +421,8 @@ class EulerExplorer(_Explorer):
     kind = "euler"
 
     def __init__(self, sequence="XYZ", frame="body", angles=(0.0, 0.0, 0.0), render=None):
-        seq = str(sequence).replace("-", "").upper()
-        if seq not in SEQUENCES:
-            raise ValueError(f"sequence must be one of {', '.join(SEQUENCES)}, got {sequence!r}")
-        if frame not in ("body", "space"):
-            raise ValueError(f"frame must be 'body' or 'space', got {frame!r}")
+        seq = _canonical_sequence(sequence)
+        check_frame(frame)
         a = np.asarray(angles, dtype=float)
         if a.shape != (3,) or not np.isfinite(a).all():
             raise ValueError(f"angles must be three finite angles in degrees, got {angles!r}")
@@ -486,10 +489,7 @@ class EulerExplorer(_Explorer):
 
     @sequence.setter
     def sequence(self, value):
-        seq = str(value).replace("-", "").upper()
-        if seq not in SEQUENCES:
-            raise ValueError(f"sequence must be one of {', '.join(SEQUENCES)}, got {value!r}")
-        self._sequence.value = seq
+        self._sequence.value = _canonical_sequence(value)
 
     @property
     def frame(self):
@@ -498,9 +498,7 @@ class EulerExplorer(_Explorer):
 
     @frame.setter
     def frame(self, value):
-        if value not in ("body", "space"):
-            raise ValueError(f"frame must be 'body' or 'space', got {value!r}")
-        self._frame.value = value
+        self._frame.value = check_frame(value)
 
     @property
     def angles(self):
