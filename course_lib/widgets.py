@@ -17,7 +17,10 @@ orientation with the library, moves the existing artists in place and redraws.
 How the picture reaches the screen
 ----------------------------------
 * With ipympl (``%matplotlib widget``) the figure's canvas is itself a widget in the layout and
-  is redrawn with ``draw_idle()``: no flicker, and the picture can be turned with the mouse.
+  is redrawn with ``canvas.draw()`` at once (``draw_idle()`` would first ask the browser for the
+  redraw, a round trip of 30-50 ms): no flicker, and the picture can be turned with the mouse.
+  Slider events do not pile up, because the ipywidgets frontend waits for the kernel's reply
+  before it sends the next value.
 * Otherwise (inline backend, a static render, a kernel without the widget frontend) the same
   persistent figure is rendered to PNG into an ``ipywidgets.Image`` on every change.
 * Under the grader (``course_lib._runtime.grading()``) no widget is created at all: the explorer
@@ -310,7 +313,7 @@ class _Explorer:
 
     def _draw(self):
         if self.render == "ipympl":
-            self.figure.canvas.draw_idle()
+            self.figure.canvas.draw()  # at once: draw_idle costs a browser round trip
         elif self.render == "image":
             self._image.value = self._png()
 
