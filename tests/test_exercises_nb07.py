@@ -38,7 +38,7 @@ def not_answered(*args):
     raise NotImplementedError()
 
 
-SOLUTIONS = {"07-1": space_xyz, "07-2": r21_value, "07-3": space_to_body}
+SOLUTIONS = {"07-1": r21_value, "07-2": space_xyz, "07-3": space_to_body}
 
 
 def result(ex_id, answer):
@@ -57,12 +57,12 @@ def test_instructor_solution_passes(ex_id):
 
 def test_registry_names_match_the_notebook_names():
     names = {ex_id: get(ex_id).name for ex_id in SOLUTIONS}
-    assert names == {"07-1": "space_xyz", "07-2": "r21_value", "07-3": "space_to_body"}
+    assert names == {"07-1": "r21_value", "07-2": "space_xyz", "07-3": "space_to_body"}
 
 
 def test_r21_is_the_corrected_lecture_number():
     assert f"{r21_value:.4f}" == "-0.6624"
-    assert result("07-2", -0.6624).passed
+    assert result("07-1", -0.6624).passed
 
 
 def test_space_xyz_gives_the_lecture_matrix():
@@ -73,7 +73,7 @@ def test_space_xyz_gives_the_lecture_matrix():
 # ---- unanswered is an error ------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("ex_id", ["07-1", "07-3"])
+@pytest.mark.parametrize("ex_id", ["07-2", "07-3"])
 def test_not_implemented_is_an_error_not_a_pass(ex_id):
     res = result(ex_id, not_answered)
     assert res.status == "error"
@@ -95,7 +95,7 @@ def test_not_implemented_is_an_error_not_a_pass(ex_id):
     ],
 )
 def test_space_xyz_wrong_answers(wrong, message):
-    res = result("07-1", wrong)
+    res = result("07-2", wrong)
     assert res.status == "failed", res.feedback
     assert res.points == 0
     assert message in res.feedback
@@ -113,7 +113,7 @@ def test_space_xyz_wrong_answers(wrong, message):
     ],
 )
 def test_r21_wrong_values(value, message):
-    res = result("07-2", value)
+    res = result("07-1", value)
     assert res.status == "failed"
     assert message in res.feedback
 

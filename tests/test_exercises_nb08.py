@@ -53,8 +53,8 @@ def eps_from_matrix(R):
 SOLUTIONS = {
     "08-1": eps_from_axis_angle,
     "08-2": eps_to_matrix,
-    "08-3": _eps0_xyz(),
-    "08-4": eps_from_matrix,
+    "08-3": eps_from_matrix,
+    "08-4": _eps0_xyz(),
 }
 
 
@@ -68,7 +68,7 @@ def test_instructor_solution_passes(ex_id):
     assert result.status == "passed", result.feedback
 
 
-@pytest.mark.parametrize("ex_id", ["08-1", "08-2", "08-4"])
+@pytest.mark.parametrize("ex_id", ["08-1", "08-2", "08-3"])
 def test_not_implemented_is_an_error_not_a_pass(ex_id):
     def placeholder(*args):
         raise NotImplementedError()
@@ -82,8 +82,8 @@ def test_registry_names_and_points():
     assert [get(i).name for i in sorted(SOLUTIONS)] == [
         "eps_from_axis_angle",
         "eps_to_matrix",
-        "eps0_xyz",
         "eps_from_matrix",
+        "eps0_xyz",
     ]
     assert all(get(i).points > 0 for i in SOLUTIONS)
 
@@ -150,31 +150,6 @@ def test_eps_to_matrix_diagonal_hint():
 # ---- 08-3 ----
 
 
-def test_eps0_lecture_value_to_four_decimals_passes():
-    assert status("08-3", 0.7512).status == "passed"
-    assert status("08-3", 0.75125).status == "passed"
-
-
-@pytest.mark.parametrize(
-    "wrong, match",
-    [
-        (0.5183, "space-fixed"),
-        (-0.75125, "eps0 >= 0"),
-        (0.75125**2, "square root"),
-        (2 * 0.75125, "factor 1/2"),
-        (0.3, "eps0_xyz"),
-        ("0.7512", "string"),
-    ],
-)
-def test_eps0_wrong_values(wrong, match):
-    result = status("08-3", wrong)
-    assert result.status == "failed"
-    assert match in result.feedback
-
-
-# ---- 08-4 ----
-
-
 def _lecture_inverse(R):
     R = np.asarray(R, dtype=float)
     e0 = 0.5 * np.sqrt(max(1 + np.trace(R), 0.0))
@@ -190,7 +165,7 @@ def _lecture_inverse(R):
 
 
 def test_slides_inverse_fails_at_pi_with_a_hint():
-    result = status("08-4", _lecture_inverse)
+    result = status("08-3", _lecture_inverse)
     assert result.status == "failed"
     assert "eps0 = 0" in result.feedback
     assert "largest" in result.feedback
@@ -204,13 +179,13 @@ def test_inverse_that_is_only_inaccurate_near_pi_fails():
             return eps_from_matrix(R)
         return _lecture_inverse(R)
 
-    result = status("08-4", almost)
+    result = status("08-3", almost)
     assert result.status == "failed"
     assert "near or at phi = pi" in result.feedback
 
 
 def test_minus_eps_is_reported():
-    result = status("08-4", lambda R: -eps_from_matrix(R))
+    result = status("08-3", lambda R: -eps_from_matrix(R))
     assert result.status == "failed"
     assert "eps0 >= 0" in result.feedback
 
@@ -222,7 +197,7 @@ def test_sign_at_exactly_pi_is_free():
         e = eps_from_matrix(R)
         return -e if abs(e[0]) < 1e-12 else e
 
-    assert status("08-4", other_sign_at_pi).status == "passed"
+    assert status("08-3", other_sign_at_pi).status == "passed"
     assert HALF_TURN_AXIS.shape == (3,)
 
 
@@ -232,3 +207,28 @@ def test_half_turn_values_of_erratum_e2():
     R = matrix_from_axis_angle([2, -1, 2], math.pi)
     eps = eps_from_matrix(R)
     assert np.allclose(eps**2, [0, 4 / 9, 1 / 9, 4 / 9])
+
+
+# ---- 08-4 ----
+
+
+def test_eps0_lecture_value_to_four_decimals_passes():
+    assert status("08-4", 0.7512).status == "passed"
+    assert status("08-4", 0.75125).status == "passed"
+
+
+@pytest.mark.parametrize(
+    "wrong, match",
+    [
+        (0.5183, "space-fixed"),
+        (-0.75125, "eps0 >= 0"),
+        (0.75125**2, "square root"),
+        (2 * 0.75125, "factor 1/2"),
+        (0.3, "eps0_xyz"),
+        ("0.7512", "string"),
+    ],
+)
+def test_eps0_wrong_values(wrong, match):
+    result = status("08-4", wrong)
+    assert result.status == "failed"
+    assert match in result.feedback

@@ -1,8 +1,8 @@
 """Exercises of notebook 07 (space-fixed rotations).
 
-* ``07-1``: write ``space_xyz(t1, t2, t3)``, the space-fixed X-Y-Z matrix Rz(t3) Ry(t2) Rx(t1).
-* ``07-2``: bind ``r21_value`` to the entry r21 of the B2 -> B matrix at (60°, 45°, -75°)
+* ``07-1``: bind ``r21_value`` to the entry r21 of the B2 -> B matrix at (60°, 45°, -75°)
   (-0.6624; the slide's sign error E4 gives -0.0206).
+* ``07-2``: write ``space_xyz(t1, t2, t3)``, the space-fixed X-Y-Z matrix Rz(t3) Ry(t2) Rx(t1).
 * ``07-3``: write ``space_to_body(sequence, angles)``: the body-fixed sequence and angles that
   give the same matrix as the space-fixed ``sequence`` at ``angles`` (the reversal rule).
 """
@@ -38,50 +38,13 @@ _SPACE_XYZ_ENTRIES = (
 # 07-1
 
 
-def _space_hint(index, got, expected):
-    i, j = index
-    return f"the slide's r{i + 1}{j + 1} is {_SPACE_XYZ_ENTRIES[i][j]}; R = Rz(t3) Ry(t2) Rx(t1)"
-
-
-@exercise("07-1", "space_xyz", points=2, title="the space-fixed X-Y-Z matrix")
-def check_space_xyz(answer):
-    cases = [tuple(LECTURE_ANGLES)] + [tuple(random_angles(3)) for _ in range(5)]
-    for t in cases:
-        got = call_with(answer, *t)
-        what = describe_call("space_xyz", *t)
-        expected = course_lib.matrix_from_euler(t, "XYZ", "space")
-        arr = as_array(got, shape=(3, 3))
-        if arr is not None and not np.allclose(arr, expected):
-            if np.allclose(arr, course_lib.matrix_from_euler(t, "XYZ", "body")):
-                raise Failed(
-                    f"{what} is Rx(t1) Ry(t2) Rz(t3), the body-fixed X-Y-Z matrix. A rotation "
-                    "about a fixed axis of {A} pre-multiplies: R = Rz(t3) Ry(t2) Rx(t1)"
-                )
-            if np.allclose(arr, course_lib.matrix_from_euler(t[::-1], "XYZ", "space")):
-                raise Failed(
-                    f"{what}: the angles are swapped - t1 is the angle about X_A and t3 the "
-                    "angle about Z_A: R = Rz(t3) Ry(t2) Rx(t1)"
-                )
-            if np.allclose(arr, course_lib.matrix_from_euler(np.radians(t), "XYZ", "space")):
-                raise Failed(
-                    f"{what}: the angles are already in radians - do not convert them with "
-                    "np.radians (or math.radians)"
-                )
-        expect_matrix(got, expected, what, hint_fn=_space_hint)
-    return "space_xyz is Rz(t3) Ry(t2) Rx(t1): each rotation about a fixed axis pre-multiplies"
-
-
-# --------------------------------------------------------------------------------------------
-# 07-2
-
-
 def _b2_to_b(t):
     """ᴮ²_B R = ᴬ_{B2}Rᵀ Rz(t3) ᴬ_{B2}R with ᴬ_{B2}R = Ry(t2) Rx(t1)."""
     a_b2 = course_lib.rot_y(t[1]) @ course_lib.rot_x(t[0])
     return a_b2.T @ course_lib.rot_z(t[2]) @ a_b2
 
 
-@exercise("07-2", "r21_value", points=1, title="r21 of the B2 -> B matrix at (60°, 45°, -75°)")
+@exercise("07-1", "r21_value", points=1, title="r21 of the B2 -> B matrix at (60°, 45°, -75°)")
 def check_r21_value(answer):
     M = _b2_to_b(LECTURE_ANGLES)
     expected = M[1, 0]
@@ -123,6 +86,43 @@ def check_r21_value(answer):
         ),
     )
     return f"r21 = c2[c1 s3 - s1 s2 (1 - c3)] = {expected:.4f}"
+
+
+# --------------------------------------------------------------------------------------------
+# 07-2
+
+
+def _space_hint(index, got, expected):
+    i, j = index
+    return f"the slide's r{i + 1}{j + 1} is {_SPACE_XYZ_ENTRIES[i][j]}; R = Rz(t3) Ry(t2) Rx(t1)"
+
+
+@exercise("07-2", "space_xyz", points=2, title="the space-fixed X-Y-Z matrix")
+def check_space_xyz(answer):
+    cases = [tuple(LECTURE_ANGLES)] + [tuple(random_angles(3)) for _ in range(5)]
+    for t in cases:
+        got = call_with(answer, *t)
+        what = describe_call("space_xyz", *t)
+        expected = course_lib.matrix_from_euler(t, "XYZ", "space")
+        arr = as_array(got, shape=(3, 3))
+        if arr is not None and not np.allclose(arr, expected):
+            if np.allclose(arr, course_lib.matrix_from_euler(t, "XYZ", "body")):
+                raise Failed(
+                    f"{what} is Rx(t1) Ry(t2) Rz(t3), the body-fixed X-Y-Z matrix. A rotation "
+                    "about a fixed axis of {A} pre-multiplies: R = Rz(t3) Ry(t2) Rx(t1)"
+                )
+            if np.allclose(arr, course_lib.matrix_from_euler(t[::-1], "XYZ", "space")):
+                raise Failed(
+                    f"{what}: the angles are swapped - t1 is the angle about X_A and t3 the "
+                    "angle about Z_A: R = Rz(t3) Ry(t2) Rx(t1)"
+                )
+            if np.allclose(arr, course_lib.matrix_from_euler(np.radians(t), "XYZ", "space")):
+                raise Failed(
+                    f"{what}: the angles are already in radians - do not convert them with "
+                    "np.radians (or math.radians)"
+                )
+        expect_matrix(got, expected, what, hint_fn=_space_hint)
+    return "space_xyz is Rz(t3) Ry(t2) Rx(t1): each rotation about a fixed axis pre-multiplies"
 
 
 # --------------------------------------------------------------------------------------------

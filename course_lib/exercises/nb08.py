@@ -5,10 +5,10 @@ r"""Exercises of notebook 08 (Euler parameters).
   ``k``.
 * ``08-2``: ``eps_to_matrix(eps)``, all nine :math:`r_{ij}` in terms of
   :math:`\varepsilon_0, \dots, \varepsilon_3` (T25).
-* ``08-3``: ``eps0_xyz``, the value of :math:`\varepsilon_0` for the lecture's body-fixed
-  X-Y-Z example (60°, 45°, −75°): 0.7512.
-* ``08-4``: ``eps_from_matrix(R)``, a robust inverse that also works at :math:`\phi = \pi`
+* ``08-3``: ``eps_from_matrix(R)``, a robust inverse that also works at :math:`\phi = \pi`
   (errata E2, E20), tested exactly there.
+* ``08-4``: ``eps0_xyz``, the value of :math:`\varepsilon_0` for the lecture's body-fixed
+  X-Y-Z example (60°, 45°, −75°): 0.7512.
 """
 
 import math
@@ -132,39 +132,6 @@ def check_eps_to_matrix(answer):
 # 08-3
 
 
-@exercise("08-3", "eps0_xyz", points=1, title="eps0 of body X-Y-Z (60°, 45°, -75°)")
-def check_eps0_xyz(answer):
-    angles = np.radians([60.0, 45.0, -75.0])
-    body = course_lib.matrix_from_euler(angles, "XYZ", "body")
-    space = course_lib.matrix_from_euler(angles, "XYZ", "space")
-    expected = float(course_lib.euler_parameters_from_matrix(body)[0])  # 0.75125
-    value = as_number(answer)
-    if value is not None:
-        e0_space = float(course_lib.euler_parameters_from_matrix(space)[0])
-        if math.isclose(value, e0_space, abs_tol=1e-4):
-            raise Failed(
-                f"eps0_xyz = {value:.4f} is eps0 of the space-fixed X-Y-Z rotation; the "
-                "exercise asks for body-fixed (moving axes): R = R(X,60°) R(Y,45°) R(Z,-75°)"
-            )
-        if math.isclose(value, -expected, abs_tol=1e-4):
-            raise Failed(
-                f"eps0_xyz = {value:.4f}: eps and -eps are the same rotation; the course picks "
-                "eps0 >= 0"
-            )
-        if math.isclose(value, expected**2, abs_tol=1e-4):
-            raise Failed(f"eps0_xyz = {value:.4f} is eps0^2 = (1 + tr R)/4; take the square root")
-        if math.isclose(value, 2 * expected, abs_tol=2e-4):
-            raise Failed(
-                f"eps0_xyz = {value:.4f} is sqrt(1 + tr R); the slide has a factor 1/2 in front"
-            )
-    expect_close(answer, expected, "eps0_xyz", atol=1e-4, rtol=0.0)
-    return f"eps0 = {expected:.4f} for body X-Y-Z (60°, 45°, -75°)"
-
-
-# --------------------------------------------------------------------------------------------
-# 08-4
-
-
 def _near_pi_cases():
     """Rotations at and very near phi = pi, where the slide's inverse fails (E2, E20)."""
     out = [
@@ -179,7 +146,7 @@ def _near_pi_cases():
     return out
 
 
-@exercise("08-4", "eps_from_matrix", points=3, title="a robust inverse R -> eps (works at pi)")
+@exercise("08-3", "eps_from_matrix", points=3, title="a robust inverse R -> eps (works at pi)")
 def check_eps_from_matrix(answer):
     regular = [
         (course_lib.matrix_from_euler_parameters(EXAMPLE2_EPS), "Example 2"),
@@ -216,3 +183,36 @@ def check_eps_from_matrix(answer):
             )
         expect_close(got, expected, what, atol=1e-9, rtol=0.0)
     return "eps_from_matrix is exact everywhere, at phi = pi too"
+
+
+# --------------------------------------------------------------------------------------------
+# 08-4
+
+
+@exercise("08-4", "eps0_xyz", points=1, title="eps0 of body X-Y-Z (60°, 45°, -75°)")
+def check_eps0_xyz(answer):
+    angles = np.radians([60.0, 45.0, -75.0])
+    body = course_lib.matrix_from_euler(angles, "XYZ", "body")
+    space = course_lib.matrix_from_euler(angles, "XYZ", "space")
+    expected = float(course_lib.euler_parameters_from_matrix(body)[0])  # 0.75125
+    value = as_number(answer)
+    if value is not None:
+        e0_space = float(course_lib.euler_parameters_from_matrix(space)[0])
+        if math.isclose(value, e0_space, abs_tol=1e-4):
+            raise Failed(
+                f"eps0_xyz = {value:.4f} is eps0 of the space-fixed X-Y-Z rotation; the "
+                "exercise asks for body-fixed (moving axes): R = R(X,60°) R(Y,45°) R(Z,-75°)"
+            )
+        if math.isclose(value, -expected, abs_tol=1e-4):
+            raise Failed(
+                f"eps0_xyz = {value:.4f}: eps and -eps are the same rotation; the course picks "
+                "eps0 >= 0"
+            )
+        if math.isclose(value, expected**2, abs_tol=1e-4):
+            raise Failed(f"eps0_xyz = {value:.4f} is eps0^2 = (1 + tr R)/4; take the square root")
+        if math.isclose(value, 2 * expected, abs_tol=2e-4):
+            raise Failed(
+                f"eps0_xyz = {value:.4f} is sqrt(1 + tr R); the slide has a factor 1/2 in front"
+            )
+    expect_close(answer, expected, "eps0_xyz", atol=1e-4, rtol=0.0)
+    return f"eps0 = {expected:.4f} for body X-Y-Z (60°, 45°, -75°)"
