@@ -40,8 +40,8 @@ def d_06_solution():
 
 
 SOLUTIONS = {
-    "01-1": spherical,
-    "01-2": distances_unchanged,
+    "01-1": distances_unchanged,
+    "01-2": spherical,
     "01-3": d_06_solution(),
     "01-4": {2, 4, 6},
 }
@@ -69,7 +69,7 @@ def test_missing_value_fails(ex_id):
     assert "None" in res.feedback
 
 
-# ---- 01-1 ---------------------------------------------------------------------------------------
+# ---- 01-2 ---------------------------------------------------------------------------------------
 
 
 def spherical_elevation(p):
@@ -102,7 +102,7 @@ def spherical_swapped(p):
     ],
 )
 def test_spherical_mistakes_fail_with_a_hint(answer, match):
-    res = result("01-1", answer)
+    res = result("01-2", answer)
     assert res.status == "failed"
     assert res.points == 0
     import re
@@ -110,7 +110,7 @@ def test_spherical_mistakes_fail_with_a_hint(answer, match):
     assert re.search(match, res.feedback), res.feedback
 
 
-# ---- 01-2 ---------------------------------------------------------------------------------------
+# ---- 01-1 ---------------------------------------------------------------------------------------
 
 
 def distances_exact(points, R):
@@ -144,13 +144,13 @@ def distances_elementwise(points, R):
     ],
 )
 def test_distances_mistakes_fail_with_a_hint(answer, match):
-    res = result("01-2", answer)
+    res = result("01-1", answer)
     assert res.status == "failed"
     assert match in res.feedback, res.feedback
 
 
 def test_distances_with_matrix_times_points_is_reported_as_an_error():
-    res = result("01-2", lambda points, R: course_lib.pairwise_distances(R @ points))
+    res = result("01-1", lambda points, R: course_lib.pairwise_distances(R @ points))
     assert res.status == "error"
     assert "ValueError" in res.feedback or "matmul" in res.feedback
 

@@ -49,10 +49,10 @@ def phi2_deg_solution():
 
 SOLUTIONS = {
     "02-1": dcm,
-    "02-2": EXAMPLE2[1, 0],
-    "02-3": to_frame_a,
-    "02-4": is_rotation,
-    "02-5": phi2_deg_solution(),
+    "02-2": to_frame_a,
+    "02-3": EXAMPLE2[1, 0],
+    "02-4": phi2_deg_solution(),
+    "02-5": is_rotation,
 }
 
 
@@ -63,7 +63,7 @@ def test_instructor_solution_passes(ex_id):
     assert res.points == get(ex_id).points
 
 
-@pytest.mark.parametrize("ex_id", ["02-1", "02-3", "02-4"])
+@pytest.mark.parametrize("ex_id", ["02-1", "02-2", "02-5"])
 def test_not_implemented_is_an_error_not_a_pass(ex_id):
     res = result(ex_id, not_implemented)
     assert res.status == "error"
@@ -71,7 +71,7 @@ def test_not_implemented_is_an_error_not_a_pass(ex_id):
     assert res.points == 0
 
 
-@pytest.mark.parametrize("ex_id", ["02-2", "02-5"])
+@pytest.mark.parametrize("ex_id", ["02-3", "02-4"])
 def test_missing_value_fails(ex_id):
     res = result(ex_id, None)
     assert res.status == "failed"
@@ -100,11 +100,11 @@ def test_dcm_mistakes_fail_with_a_hint(answer, match):
     assert match in res.feedback, res.feedback
 
 
-# ---- 02-2 ---------------------------------------------------------------------------------------
+# ---- 02-3 ---------------------------------------------------------------------------------------
 
 
 def test_r21_accepts_the_exact_value():
-    assert result("02-2", (1 + 2 * np.sqrt(6)) / 6).status == "passed"
+    assert result("02-3", (1 + 2 * np.sqrt(6)) / 6).status == "passed"
 
 
 @pytest.mark.parametrize(
@@ -117,12 +117,12 @@ def test_r21_accepts_the_exact_value():
     ],
 )
 def test_r21_mistakes_fail_with_a_hint(value, match):
-    res = result("02-2", value)
+    res = result("02-3", value)
     assert res.status == "failed"
     assert match in res.feedback, res.feedback
 
 
-# ---- 02-3 ---------------------------------------------------------------------------------------
+# ---- 02-2 ---------------------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize(
@@ -135,12 +135,12 @@ def test_r21_mistakes_fail_with_a_hint(value, match):
     ],
 )
 def test_to_frame_a_mistakes_fail_with_a_hint(answer, match):
-    res = result("02-3", answer)
+    res = result("02-2", answer)
     assert res.status == "failed"
     assert re.search(match, res.feedback), res.feedback
 
 
-# ---- 02-4 ---------------------------------------------------------------------------------------
+# ---- 02-5 ---------------------------------------------------------------------------------------
 
 
 def det_only(R, tol=1e-3):
@@ -180,18 +180,18 @@ def elementwise(R, tol=1e-3):
     ],
 )
 def test_is_rotation_mistakes_fail_with_a_hint(answer, match):
-    res = result("02-4", answer)
+    res = result("02-5", answer)
     assert res.status == "failed"
     assert match in res.feedback, res.feedback
 
 
 def test_is_rotation_with_another_argument_name_is_an_error():
-    res = result("02-4", lambda R, tolerance=1e-3: True)
+    res = result("02-5", lambda R, tolerance=1e-3: True)
     assert res.status == "error"
     assert "tol" in res.feedback
 
 
-# ---- 02-5 ---------------------------------------------------------------------------------------
+# ---- 02-4 ---------------------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize(
@@ -204,6 +204,6 @@ def test_is_rotation_with_another_argument_name_is_an_error():
     ],
 )
 def test_phi2_mistakes_fail_with_a_hint(value, match):
-    res = result("02-5", value)
+    res = result("02-4", value)
     assert res.status == "failed"
     assert match in res.feedback, res.feedback

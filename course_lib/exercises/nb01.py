@@ -1,9 +1,9 @@
 """Exercises of notebook 01 (rigid body and position).
 
-* ``01-1``: write ``spherical(p)``, the spherical coordinates (r, theta, phi) of a point, with
-  theta the polar angle from +Z and phi the azimuth from +X (radians).
-* ``01-2``: write ``distances_unchanged(points, R)``: does the map p -> R p keep every distance
+* ``01-1``: write ``distances_unchanged(points, R)``: does the map p -> R p keep every distance
   between the points (a rigid motion) or not?
+* ``01-2``: write ``spherical(p)``, the spherical coordinates (r, theta, phi) of a point, with
+  theta the polar angle from +Z and phi the azimuth from +X (radians).
 * ``01-3``: the value ``d_06``, the distance between the corners 0 and 6 of the die after it has
   been turned (a face diagonal, sqrt 2: the same as before).
 * ``01-4``: the value ``hidden_faces``: the lecture's die shows the faces 1, 5 and 3; which faces
@@ -25,7 +25,7 @@ from . import (
 )
 
 # --------------------------------------------------------------------------------------------
-# 01-1 spherical coordinates
+# 01-2 spherical coordinates
 
 #: Fixed test points: every octant sign of x and y, the +Z and -Z axes, a point in the X-Y plane.
 _POINTS = (
@@ -64,7 +64,7 @@ def _spherical_hint(p):
     return hint
 
 
-@exercise("01-1", "spherical", points=2, title="spherical coordinates (r, theta, phi) of a point")
+@exercise("01-2", "spherical", points=2, title="spherical coordinates (r, theta, phi) of a point")
 def check_spherical(answer):
     g = rng()
     points = [np.array(p) for p in _POINTS] + list(g.normal(scale=2.0, size=(5, 3)))
@@ -78,7 +78,7 @@ def check_spherical(answer):
 
 
 # --------------------------------------------------------------------------------------------
-# 01-2 distances unchanged
+# 01-1 distances unchanged
 
 
 def _as_bool(got, what):
@@ -126,7 +126,7 @@ def _distance_cases():
     ]
 
 
-@exercise("01-2", "distances_unchanged", points=2, title="does p -> R p keep all distances?")
+@exercise("01-1", "distances_unchanged", points=2, title="does p -> R p keep all distances?")
 def check_distances_unchanged(answer):
     for M, expected, why in _distance_cases():
         pts = _points()

@@ -2,12 +2,12 @@
 
 * ``02-1``: write ``dcm(a_axes, b_axes)``: the matrix of direction cosines r_ij = (axis i of A) .
   (axis j of B), from the axes of both frames given as columns in one common frame.
-* ``02-2``: the value ``r21`` of the lecture's Example 2 matrix (0.9832).
-* ``02-3``: write ``to_frame_a(R, r_b)``: ^A r = ^A_B[R] ^B r.
-* ``02-4``: write ``is_rotation(R, tol=1e-3)``: orthonormal columns (max|R^T R - U| <= tol) and
-  det R = +1 (|det R - 1| <= tol).
-* ``02-5``: the value ``phi2_deg``: the angle in degrees by which Example 2 turns a vector
+* ``02-2``: write ``to_frame_a(R, r_b)``: ^A r = ^A_B[R] ^B r.
+* ``02-3``: the value ``r21`` of the lecture's Example 2 matrix (0.9832).
+* ``02-4``: the value ``phi2_deg``: the angle in degrees by which Example 2 turns a vector
   perpendicular to its axis (-1, -1, 2)/sqrt 6 (90 degrees).
+* ``02-5``: write ``is_rotation(R, tol=1e-3)``: orthonormal columns (max|R^T R - U| <= tol) and
+  det R = +1 (|det R - 1| <= tol).
 """
 
 import numpy as np
@@ -76,7 +76,7 @@ def check_dcm(answer):
 
 
 # --------------------------------------------------------------------------------------------
-# 02-2 r21 of Example 2
+# 02-3 r21 of Example 2
 
 _ENTRY_NAMES = {
     (0, 0): "r11",
@@ -91,7 +91,7 @@ _ENTRY_NAMES = {
 }
 
 
-@exercise("02-2", "r21", points=1, title="r21 of the lecture's Example 2")
+@exercise("02-3", "r21", points=1, title="r21 of the lecture's Example 2")
 def check_r21(answer):
     def hint(index, got, expected):
         g = float(got)
@@ -117,7 +117,7 @@ def check_r21(answer):
 
 
 # --------------------------------------------------------------------------------------------
-# 02-3 a vector from {B} to {A}
+# 02-2 a vector from {B} to {A}
 
 
 def _to_a_hint(R, r_b):
@@ -132,7 +132,7 @@ def _to_a_hint(R, r_b):
     return hint
 
 
-@exercise("02-3", "to_frame_a", points=1, title="^A r = ^A_B[R] ^B r")
+@exercise("02-2", "to_frame_a", points=1, title="^A r = ^A_B[R] ^B r")
 def check_to_frame_a(answer):
     g = rng()
     cases = [(EXAMPLE1, np.array([1.0, 0.0, 0.0])), (EXAMPLE1, np.array([1.0, 2.0, 3.0]))]
@@ -144,7 +144,7 @@ def check_to_frame_a(answer):
 
 
 # --------------------------------------------------------------------------------------------
-# 02-4 is this a rotation matrix?
+# 02-5 is this a rotation matrix?
 
 
 _ROUNDING = (
@@ -217,7 +217,7 @@ def _rotation_cases():
     ]
 
 
-@exercise("02-4", "is_rotation", points=2, title="orthonormal columns and det = +1")
+@exercise("02-5", "is_rotation", points=2, title="orthonormal columns and det = +1")
 def check_is_rotation(answer):
     for M, tol, expected, why, hint in _rotation_cases():
         what = describe_call("is_rotation", M, tol=tol)
@@ -237,10 +237,10 @@ def check_is_rotation(answer):
 
 
 # --------------------------------------------------------------------------------------------
-# 02-5 the angle of Example 2
+# 02-4 the angle of Example 2
 
 
-@exercise("02-5", "phi2_deg", points=1, title="the angle of Example 2, in degrees")
+@exercise("02-4", "phi2_deg", points=1, title="the angle of Example 2, in degrees")
 def check_phi2_deg(answer):
     def hint(index, got, expected):
         g = float(got)
