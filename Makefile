@@ -46,13 +46,13 @@ test: setup-test
 	@echo ">>> lint (ruff)"
 	$(BIN)/ruff check course_lib tests benchmarks
 	@echo ">>> library tests, notebook validation (nbval) and the browser test"
-	$(BIN)/python -m pytest tests notebooks --nbval-lax --nbval-current-env -p no:cacheprovider
+	$(BIN)/python -m pytest tests notebooks --nbval-lax --nbval-current-env --nbval-sanitize-with notebooks/nbval-sanitize.cfg -p no:cacheprovider
 
 test-lib: setup-test
 	$(BIN)/python -m pytest tests --ignore=tests/browser
 
 test-notebooks: setup-test
-	$(BIN)/python -m pytest notebooks --nbval-lax --nbval-current-env
+	$(BIN)/python -m pytest notebooks --nbval-lax --nbval-current-env --nbval-sanitize-with notebooks/nbval-sanitize.cfg
 
 test-browser: setup-test
 	$(BIN)/python -m pytest tests/browser -s
