@@ -56,6 +56,7 @@ __all__ = [
     "face_normals",
     "visible_faces",
     "VISIBILITY_TOL",
+    "CLEARLY_VISIBLE_TOL",
     "hidden_by_dice",
     "face_number",
 ]
@@ -202,9 +203,12 @@ def face_normals(R=None):
 
 #: A face counts as visible when :math:`\hat n\cdot\hat d` exceeds this (edge-on faces are not).
 VISIBILITY_TOL = 1e-9
+#: For naming faces in picture titles: a face turned more than about 87 degrees away from the
+#: camera shows only as a sliver and is not named.
+CLEARLY_VISIBLE_TOL = 0.05
 
 
-def visible_faces(R=None, view=DEFAULT_VIEW):
+def visible_faces(R=None, view=DEFAULT_VIEW, tol=VISIBILITY_TOL):
     r"""Numbers of the faces the camera sees when the die has orientation :math:`{}^A_B[R]`.
 
     Lecture topic: the dice (T3): the same die shows different faces after a rotation.
@@ -222,6 +226,10 @@ def visible_faces(R=None, view=DEFAULT_VIEW):
         Orientation of the die, :math:`{}^A_B[R]`; the identity when omitted.
     view : View or (elev, azim), optional
         The camera, :data:`DEFAULT_VIEW` by default (the one every picture of the course uses).
+    tol : float, optional
+        A face counts when :math:`(R\,{}^B\hat n)\cdot\hat d` exceeds this. The default only
+        drops faces seen exactly edge-on; picture titles use :data:`CLEARLY_VISIBLE_TOL` so that
+        a face seen at a grazing angle (a sliver) is not named.
 
     Returns
     -------
@@ -237,7 +245,7 @@ def visible_faces(R=None, view=DEFAULT_VIEW):
     """
     d = camera_direction(view)
     facing = face_normals(R) @ d
-    return {int(n) for n, f in zip(FACE_NUMBERS, facing, strict=True) if f > VISIBILITY_TOL}
+    return {int(n) for n, f in zip(FACE_NUMBERS, facing, strict=True) if f > tol}
 
 
 def hidden_by_dice(points, R=None, view=DEFAULT_VIEW):

@@ -984,7 +984,8 @@ def plot_dice_views(R=None, views=THREE_VIEWS, *, frames=True, figsize=(11, 4)):
     r"""Three views of the die in orientation R, so that all six faces can be seen.
 
     Like the lecture's three views of the cube (T6). Each panel is titled with the faces it
-    shows (:func:`course_lib.dice.visible_faces`). The first panel uses the default camera.
+    clearly shows (:func:`course_lib.dice.visible_faces` with ``CLEARLY_VISIBLE_TOL``, so a face
+    seen edge-on is not named). The first panel uses the default camera.
 
     Returns
     -------
@@ -1004,7 +1005,8 @@ def plot_dice_views(R=None, views=THREE_VIEWS, *, frames=True, figsize=(11, 4)):
     for k, view in enumerate(views):
         ax = dice_axes(fig=fig, rect=(1, n, k + 1), view=view)
         plot_dice(R, ax, frames=frames, view=view)
-        faces = ", ".join(str(f) for f in sorted(_dice.visible_faces(R, view)))
+        shown = _dice.visible_faces(R, view, tol=_dice.CLEARLY_VISIBLE_TOL)
+        faces = ", ".join(str(f) for f in sorted(shown))
         name = names[k] if views is THREE_VIEWS else f"elev {view[0]:g}°, azim {view[1]:g}°"
         ax.set_title(f"{name}: faces {faces}", fontsize=10)
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.92, wspace=0.05)

@@ -166,3 +166,17 @@ def test_docstring_examples_of_dice_run():
     result = doctest.testmod(dice, extraglobs=globs, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.attempted > 0
     assert result.failed == 0
+
+
+def test_a_face_seen_at_a_grazing_angle_counts_but_is_not_named_in_titles():
+    """A face turned 89.4 degrees away from the camera is 'visible' (a sliver) but not clearly."""
+    d = dice.camera_direction(dice.DEFAULT_VIEW)
+    u = np.cross(d, [0.0, 0.0, 1.0])
+    u = np.cross(u, d)
+    u /= np.linalg.norm(u)
+    n = 0.01 * d + np.sqrt(1 - 0.01**2) * u  # where face 1 (+Z of the die) should point
+    axis = np.cross([0.0, 0.0, 1.0], n)
+    R = course_lib.matrix_from_axis_angle(axis, np.arccos(n[2]))
+    assert np.allclose(R[:, 2], n)
+    assert 1 in dice.visible_faces(R)
+    assert 1 not in dice.visible_faces(R, tol=dice.CLEARLY_VISIBLE_TOL)
