@@ -24,9 +24,11 @@ from jupyter_harness import (
     CHROMIUM_MISSING,
     REPO_ROOT,
     JupyterServer,
+    console_errors,
     find_chromium,
     kill_leftovers,
     launch_chromium,
+    record_console_errors,
     save_screenshot,
 )
 
@@ -128,7 +130,9 @@ def lab_page(browser_context, jupyter_server, request):
     """A new browser tab; on failure a screenshot goes to test-artifacts/browser/."""
     page = browser_context.new_page()
     page.set_default_timeout(15_000)
+    record_console_errors(page)
     yield page
+    console_errors(page, forget=True)
     report = getattr(request.node, "_browser_rep_call", None)
     if report is not None and report.failed and page.url.startswith("http"):
         try:

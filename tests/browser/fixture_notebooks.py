@@ -90,8 +90,10 @@ def write_fixture_notebooks(root: Path) -> None:
 def copy_course_notebooks(source: Path, root: Path) -> Path:
     """Copy the course's notebooks folder into ``root/notebooks``, without stored outputs.
 
-    Outputs and execution counts are cleared in the copies, so that every number the test later
-    sees comes from its own Run All. The repository's files are never touched.
+    Outputs, execution counts and the stored widget state (``metadata.widgets``, which JupyterLab
+    would restore, stale figure images included) are cleared in the copies, so that every number
+    and picture the test later sees comes from its own Run All. The repository's files are never
+    touched.
     """
     target = Path(root) / "notebooks"
     if target.exists():
@@ -102,6 +104,7 @@ def copy_course_notebooks(source: Path, root: Path) -> Path:
     shutil.copytree(source, target, ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
     for path in target.rglob("*.ipynb"):
         notebook = json.loads(path.read_text())
+        notebook.get("metadata", {}).pop("widgets", None)
         for cell in notebook.get("cells", []):
             if cell.get("cell_type") == "code":
                 cell["outputs"] = []

@@ -423,13 +423,19 @@ _PANEL_STATE_JS = r"""
     const src = c.sharedModel.getSource();
     const errors = [];
     const outputs = c.outputs.toJSON();
+    let explorers = 0;  // outputs that are a course_lib explorer (a widget view + its repr)
     for (const o of outputs) {
       if (o.output_type === 'error') errors.push({ename: o.ename, evalue: o.evalue});
+      const data = o.data || {};
+      const plain = [].concat(data['text/plain'] || []).join('');
+      if (data['application/vnd.jupyter.widget-view+json'] && /^\w+Explorer: /.test(plain)) {
+        explorers++;
+      }
     }
     const tags = (typeof c.getMetadata === 'function' ? c.getMetadata('tags') : null) || [];
     const expectsError = tags.includes('raises-exception') || /NBVAL_RAISES_EXCEPTION/.test(src);
     out.cells.push({index: i, blank: src.trim() === '', count: c.executionCount,
-                    errors, expectsError, head: src.split('\n')[0].slice(0, 80)});
+                    errors, expectsError, explorers, head: src.split('\n')[0].slice(0, 80)});
   }
   out.pending = [...panel.node.querySelectorAll('.jp-InputPrompt')]
       .filter(p => p.textContent.includes('*')).length;
@@ -592,30 +598,37 @@ def wait_all_cells_ran(page, path: str, timeout: float, fail_on_error: bool = Tr
     )
 
 
-# Problems a student sees, read from the DOM of one notebook panel.
+# Problems a student sees, read from the DOM of one notebook panel. Each item carries the model
+# index of its cell (-1 outside any cell), so that a message can name the cell.
 _VISIBLE_PROBLEMS_JS = r"""
 (panel, skip) => {
   // Outputs of the cells in `skip` (model indices: cells meant to raise) do not count.
   const cells = [...panel.querySelectorAll('.jp-Cell')];
-  const counted = (n) => { const c = n.closest('.jp-Cell');
-                           return !c || !skip.includes(cells.indexOf(c)); };
-  const nodes = (sel) => [...panel.querySelectorAll(sel)].filter(counted);
-  const texts = (sel) => nodes(sel).map(n => n.textContent || '');
+  const cellOf = (n) => { const c = n.closest('.jp-Cell'); return c ? cells.indexOf(c) : -1; };
+  const nodes = (sel) => [...panel.querySelectorAll(sel)].filter(n => !skip.includes(cellOf(n)));
+  const texts = (sel) => nodes(sel).map(n => ({cell: cellOf(n), text: n.textContent || ''}));
   return {
     errorWidgets: nodes('.jupyter-widgets-error-widget').map(n => {
       // ipywidgets shows the error's message only after a click on the widget.
       if (n.classList.contains('icon-error') && n.parentElement) n.parentElement.click();
-      return (n.innerText || '').replace('[Open Browser Console for more detailed log - '
-          + 'Double click to close this message]', '').trim().split('\n')[0];
+      return {cell: cellOf(n), text: (n.innerText || '').replace('[Open Browser Console for '
+          + 'more detailed log - Double click to close this message]', '').trim().split('\n')[0]};
     }),
-    fullText: texts('.jp-OutputArea-output').join('\n'),
+    outputs: texts('.jp-OutputArea-output'),
     stderr: texts('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]'),
     plain: texts('.jp-OutputArea-output[data-mime-type="text/plain"]'),
-    courseErrors: texts('.course-error').map(t => t.trim()).filter(t => t),
-    loading: texts('.jp-OutputArea-output').filter(t => t.trim() === 'Loading widget...').length,
+    courseErrors: texts('.course-error').filter(t => t.text.trim()),
   };
 }
 """
+
+
+def _in_cells(items: list[dict]) -> str:
+    """The cells (model indices) that the items are in, as ' (cell 12)' or ' (cells 3, 12)'."""
+    found = sorted({item["cell"] for item in items if item["cell"] >= 0})
+    if not found:
+        return ""
+    return f" (cell{'s' if len(found) > 1 else ''} {', '.join(str(i) for i in found)})"
 
 
 def visible_problems(
@@ -629,35 +642,49 @@ def visible_problems(
     a slider callback), and a widget or an ipympl canvas shown as its text repr
     (``Canvas(...)``), which means the widget frontend or ipympl's frontend is missing.
     ``skip_cells`` are model indices of cells whose outputs are not looked at (cells meant to
-    raise, see :func:`wait_all_cells_ran`).
+    raise, see :func:`wait_all_cells_ran`). Each sentence ends with the cell(s) it was seen in,
+    as "(cell 12)" (0-based model indices, as in JupyterLab's "Cell 13/78" minus one).
     """
     panel = page.locator(panel_selector).first
     seen = panel.evaluate(_VISIBLE_PROBLEMS_JS, list(skip_cells))
     problems = []
-    count = seen["fullText"].count("Error displaying widget")
+    shown = [o for o in seen["outputs"] if "Error displaying widget" in o["text"]]
+    count = sum(o["text"].count("Error displaying widget") for o in shown)
     if count:
-        line = next(x for x in seen["fullText"].splitlines() if "Error displaying widget" in x)
-        problems.append(f'{count} output(s) say "Error displaying widget" ({line.strip()!r})')
+        line = next(x for x in shown[0]["text"].splitlines() if "Error displaying widget" in x)
+        problems.append(
+            f'{count} output(s) say "Error displaying widget" ({line.strip()!r})' + _in_cells(shown)
+        )
     if seen["errorWidgets"]:
         problems.append(
             f"{len(seen['errorWidgets'])} ipywidgets error widget(s) on the page "
-            f"({seen['errorWidgets'][0][:160]!r})"
+            f"({seen['errorWidgets'][0]['text'][:160]!r})" + _in_cells(seen["errorWidgets"])
         )
-    for text in seen["stderr"]:
-        if TRACEBACK_RE.search(text):
-            last = [x for x in text.strip().splitlines() if x.strip()][-1]
-            problems.append(f"an output shows a traceback ending {last.strip()[:160]!r}")
-    for text in seen["plain"]:
-        match = WIDGET_AS_TEXT_RE.search(text)
+    for item in seen["stderr"]:
+        if TRACEBACK_RE.search(item["text"]):
+            last = [x for x in item["text"].strip().splitlines() if x.strip()][-1]
+            problems.append(
+                f"an output shows a traceback ending {last.strip()[:160]!r}" + _in_cells([item])
+            )
+    for item in seen["plain"]:
+        match = WIDGET_AS_TEXT_RE.search(item["text"])
         if match:
-            snippet = text[match.start() : match.start() + 80].replace("\n", " ")
+            snippet = item["text"][match.start() : match.start() + 80].replace("\n", " ")
             kind = "an ipympl figure" if snippet.startswith("Canvas(") else "a widget"
-            problems.append(f"{kind} is shown as text instead of being rendered: {snippet!r}")
-    for text in seen["courseErrors"]:
-        last = [x for x in text.splitlines() if x.strip()][-1]
-        problems.append(f"an explorer shows an error in its update: {last.strip()[:160]!r}")
-    if seen["loading"]:
-        problems.append(f'{seen["loading"]} output(s) still say "Loading widget..."')
+            problems.append(
+                f"{kind} is shown as text instead of being rendered: {snippet!r}"
+                + _in_cells([item])
+            )
+    for item in seen["courseErrors"]:
+        last = [x for x in item["text"].splitlines() if x.strip()][-1]
+        problems.append(
+            f"an explorer shows an error in its update: {last.strip()[:160]!r}" + _in_cells([item])
+        )
+    loading = [o for o in seen["outputs"] if o["text"].strip() == "Loading widget..."]
+    if loading:
+        problems.append(
+            f'{len(loading)} output(s) still say "Loading widget..."' + _in_cells(loading)
+        )
     return problems
 
 
@@ -710,13 +737,42 @@ def wait_canvas_image(scope_locator, timeout: float = 15.0) -> dict:
     if state["state"] != "image":
         hint = f"; {WIDGET_HINT}" if state["state"] in ("text", "missing") else ""
         problems = visible_problems(scope_locator.page)
+        console = console_errors(scope_locator.page)
         raise BrowserTestError(
             f"the ipympl figure is not shown as an image after {time.monotonic() - t0:.0f} s: "
             f"{state['state']} ({state['detail']})"
             + (" - the page shows: " + "; ".join(problems) if problems else "")
+            + (" - the browser console says: " + " | ".join(console[-3:]) if console else "")
             + hint
         )
     return state
+
+
+# Console errors of each page (see record_console_errors), by id(page).
+_CONSOLE_ERRORS: dict[int, list[str]] = {}
+# Console errors that are harmless (see the browser testing notes).
+_CONSOLE_NOISE = ("No handler for the 'capture_scroll' message type", "favicon")
+
+
+def record_console_errors(page) -> None:
+    """From now on, keep the page's console errors and uncaught exceptions (for messages)."""
+    errors: list[str] = []
+    _CONSOLE_ERRORS[id(page)] = errors
+
+    def keep(text: str) -> None:
+        text = " ".join(text.split())[:300]
+        if text and not any(noise in text for noise in _CONSOLE_NOISE) and text not in errors:
+            errors.append(text)
+
+    page.on("console", lambda msg: keep(msg.text) if msg.type == "error" else None)
+    page.on("pageerror", lambda exc: keep(f"uncaught {exc}"))
+
+
+def console_errors(page, forget: bool = False) -> list[str]:
+    """The distinct console errors of ``page`` so far (empty unless it was recorded)."""
+    if forget:
+        return _CONSOLE_ERRORS.pop(id(page), [])
+    return list(_CONSOLE_ERRORS.get(id(page), []))
 
 
 def _shows_widget_error(scope_locator) -> bool:
@@ -748,22 +804,27 @@ def save_screenshot(locator_or_page, name: str) -> Path:
 
 
 # --------------------------------------------------------------------------------------------
-# The dice explorer (course_lib.widgets.euler_explorer): its DOM hooks are
-#   .course-euler-explorer            root widget
-#   .course-slider-<i> .noUi-handle   angle i (degrees), aria-valuenow holds the value
+# The explorers (course_lib.widgets): their DOM hooks are
+#   .course-explorer and .course-<kind>-explorer   root widget (kind: euler, axis-angle,
+#                                                  quaternion; the Euler one is the dice explorer)
+#   .course-slider-<i> .noUi-handle   slider i, aria-valuenow holds the value to 1 decimal,
+#                                     aria-valuetext the full value
 #   .course-matrix td[data-row][data-col]   the nine entries, 4 decimals
-#   a Dropdown (sequence) and a ToggleButtons (frame) inside the root
+#   .course-quaternion td[data-index]       the quaternion explorer's e0..e3, 4 decimals
+#   a Dropdown (sequence) and a ToggleButtons (frame) inside the Euler explorer
 #   .jupyter-matplotlib-canvas-div canvas   the figure (the first canvas is the image)
 # --------------------------------------------------------------------------------------------
 
 _EXPLORER_STATE_JS = r"""
-(root) => {
+(root, n) => {
   const scope = root.querySelector('.course-matrix') ? root
       : (root.closest('.jp-OutputArea') || root);
-  const sliders = [0, 1, 2].map(i => {
+  const sliders = [...Array(n).keys()].map(i => {
     const h = root.querySelector(`.course-slider-${i} .noUi-handle`);
     if (!h) return null;
-    return {now: parseFloat(h.getAttribute('aria-valuenow')),
+    const now = parseFloat(h.getAttribute('aria-valuenow'));
+    const exact = parseFloat(h.getAttribute('aria-valuetext'));
+    return {now, exact: Number.isFinite(exact) ? exact : now,
             min: parseFloat(h.getAttribute('aria-valuemin')),
             max: parseFloat(h.getAttribute('aria-valuemax'))};
   });
@@ -774,6 +835,8 @@ _EXPLORER_STATE_JS = r"""
   const cells = [...scope.querySelectorAll('.course-matrix td[data-row][data-col]')];
   const matrix = cells.map(td => ({row: +td.dataset.row, col: +td.dataset.col,
                                    text: td.textContent.trim()}));
+  const quat = [...scope.querySelectorAll('.course-quaternion td[data-index]')]
+      .map(td => ({index: +td.dataset.index, text: td.textContent.trim()}));
   const lock = scope.querySelector('.course-gimbal-lock');
   return {
     sliders,
@@ -781,6 +844,7 @@ _EXPLORER_STATE_JS = r"""
     frame: active ? (active.textContent.trim() ||
                      decodeURIComponent(active.dataset.value || '')) : null,
     matrix,
+    quaternion: quat,
     gimbalLock: lock ? {visible: !!(lock.offsetWidth || lock.offsetHeight),
                         text: lock.innerText.trim()} : null,
     hasFigure: !!scope.querySelector('.jupyter-matplotlib-canvas-div canvas'),
@@ -789,18 +853,21 @@ _EXPLORER_STATE_JS = r"""
 """
 
 # Watches one slider move: the keydown's time stamp, then on every animation frame whether the
-# matrix readout text and the figure's pixels differ from what they were before the key.
+# readout's text (the matrix, unless told otherwise) and the figure's pixels differ from what
+# they were before the key.
 _WATCH_JS = r"""
-(root) => {
+(root, readoutSelector) => {
   const scope = root.querySelector('.jupyter-matplotlib-canvas-div canvas') ? root
       : (root.closest('.jp-OutputArea') || root);
   const canvas = scope.querySelector('.jupyter-matplotlib-canvas-div canvas');
-  const matrix = scope.querySelector('.course-matrix');
+  const readout = scope.querySelector(readoutSelector);
+  if (!canvas) throw new Error('the explorer has no ipympl canvas');
+  if (!readout) throw new Error(`the explorer has no readout ${readoutSelector}`);
   const ctx = canvas.getContext('2d');
   const pixels = () => new Uint32Array(
       ctx.getImageData(0, 0, canvas.width, canvas.height).data.buffer);
   const base = pixels().slice();
-  const baseText = matrix.textContent;
+  const baseText = readout.textContent;
   const w = {t0: null, tImage: null, tText: null, done: false, frames: 0};
   window.__courseWatch = w;
   const start = (e) => { if (w.t0 === null) w.t0 = e.timeStamp; };
@@ -816,7 +883,7 @@ _WATCH_JS = r"""
     if (w.t0 !== null) {
       w.frames++;
       const t = performance.now();
-      if (w.tText === null && matrix.textContent !== baseText) w.tText = t;
+      if (w.tText === null && readout.textContent !== baseText) w.tText = t;
       if (w.tImage === null && differs()) w.tImage = t;
       if (w.tText !== null && w.tImage !== null) { w.done = true; return; }
     }
@@ -826,14 +893,44 @@ _WATCH_JS = r"""
 }
 """
 
+# The explorers and the ipympl figures of one notebook panel, with the model index of their cell.
+_EXPLORERS_JS = r"""
+(panel) => {
+  const cells = [...panel.querySelectorAll('.jp-Cell')];
+  const cellOf = (n) => { const c = n.closest('.jp-Cell'); return c ? cells.indexOf(c) : -1; };
+  const explorers = [...panel.querySelectorAll('.course-explorer')].map((r, nth) => {
+    const kind = [...r.classList].find(c => /^course-.+-explorer$/.test(c));
+    return {nth, cell: cellOf(r), kind: kind ? kind.slice('course-'.length, -'-explorer'.length)
+                                             : 'unknown'};
+  });
+  const figures = [...panel.querySelectorAll('.jupyter-matplotlib')].map((f, nth) => ({
+    nth, cell: cellOf(f), inExplorer: !!f.closest('.course-explorer')}));
+  return {explorers, figures};
+}
+"""
 
-def first_explorer(page, timeout: float = 30.0):
-    """The first ``.course-euler-explorer`` in the notebook (the dice explorer), once on screen.
+
+def explorers_on_page(page, panel_selector: str = ".jp-NotebookPanel:visible") -> dict:
+    """The rendered explorers and ipympl figures of the notebook panel.
+
+    ``{"explorers": [{"nth", "cell", "kind"}], "figures": [{"nth", "cell", "inExplorer"}]}``:
+    ``nth`` counts ``.course-explorer`` (or ``.jupyter-matplotlib``) elements in the panel,
+    ``cell`` is the model index of the cell they are in, ``kind`` is "euler", "axis-angle" or
+    "quaternion".
+    """
+    return page.locator(panel_selector).first.evaluate(_EXPLORERS_JS)
+
+
+def first_explorer(
+    page, timeout: float = 30.0, selector: str = ".course-euler-explorer", name="dice explorer"
+):
+    """The first explorer matching ``selector`` in the notebook (by default the dice explorer),
+    once on screen.
 
     Fails with what the page shows instead (for instance the widget as text) if it does not
     render within ``timeout``.
     """
-    root = page.locator(".jp-NotebookPanel:visible .course-euler-explorer").first
+    root = page.locator(f".jp-NotebookPanel:visible {selector}").first
     try:
         root.wait_for(state="attached", timeout=timeout * 1000)
         root.scroll_into_view_if_needed(timeout=10_000)
@@ -843,7 +940,7 @@ def first_explorer(page, timeout: float = 30.0):
             raise
         trouble = kernel_trouble(page)
         if trouble:
-            raise KernelDied(f"no dice explorer was rendered: {trouble}") from exc
+            raise KernelDied(f"no {name} was rendered: {trouble}") from exc
         problems = visible_problems(page)
         counts = page.locator(".jp-NotebookPanel:visible").first.evaluate(
             "(p) => ({widgets: p.querySelectorAll('.jupyter-widgets').length,"
@@ -855,16 +952,31 @@ def first_explorer(page, timeout: float = 30.0):
                 + (f" ({counts['images']} static picture(s) instead)" if counts["images"] else "")
             )
         raise BrowserTestError(
-            f"no dice explorer (.course-euler-explorer) was rendered within {timeout:.0f} s"
+            f"no {name} ({selector}) was rendered within {timeout:.0f} s"
             + (": " + "; ".join(problems) if problems else "")
             + f". {WIDGET_HINT}"
         ) from exc
     return root
 
 
-def explorer_state(root) -> dict:
-    """Slider values (degrees), sequence and frame as shown, matrix readout (3x3 floats)."""
-    raw = root.evaluate(_EXPLORER_STATE_JS)
+def _numbers(entries: list[dict], what: str) -> list[float]:
+    values = []
+    for entry in entries:
+        try:
+            values.append(float(entry["text"].replace("\u2212", "-")))
+        except ValueError as exc:
+            raise BrowserTestError(f"{what} entry {entry} is not a number") from exc
+    return values
+
+
+def explorer_state(root, sliders: int = 3) -> dict:
+    """What the explorer shows: its ``sliders`` slider values, sequence and frame (Euler
+    explorer), the matrix readout (3x3 floats) and the quaternion readout (4 floats or None).
+
+    ``angles`` are the slider values as aria-valuenow gives them (1 decimal), ``values`` the
+    full values (aria-valuetext).
+    """
+    raw = root.evaluate(_EXPLORER_STATE_JS, sliders)
     if any(s is None for s in raw["sliders"]):
         missing = [i for i, s in enumerate(raw["sliders"]) if s is None]
         raise BrowserTestError(f"the explorer has no slider .course-slider-{missing[0]}")
@@ -875,16 +987,16 @@ def explorer_state(root) -> dict:
         )
     matrix = [[None] * 3 for _ in range(3)]
     texts = [[None] * 3 for _ in range(3)]
-    for entry in raw["matrix"]:
+    for entry, value in zip(raw["matrix"], _numbers(raw["matrix"], "matrix"), strict=True):
         texts[entry["row"]][entry["col"]] = entry["text"]
-        text = entry["text"].replace("\u2212", "-")
-        try:
-            matrix[entry["row"]][entry["col"]] = float(text)
-        except ValueError as exc:
-            raise BrowserTestError(f"matrix entry {entry} is not a number") from exc
+        matrix[entry["row"]][entry["col"]] = value
     raw["matrix"] = matrix
     raw["matrix_text"] = texts
     raw["angles"] = [s["now"] for s in raw["sliders"]]
+    raw["values"] = [s["exact"] for s in raw["sliders"]]
+    quat = sorted(raw["quaternion"], key=lambda e: e["index"])
+    raw["quaternion_text"] = [e["text"] for e in quat] or None
+    raw["quaternion"] = _numbers(quat, "quaternion") if quat else None
     return raw
 
 
@@ -906,15 +1018,26 @@ def frame_from_label(label: str | None) -> str:
     raise BrowserTestError(f"cannot read the frame from the toggle buttons: {label!r}")
 
 
-def move_slider(page, root, index: int, key: str, timeout: float = 2.0) -> dict:
-    """Press ``key`` on slider ``index`` and wait until both readout and image changed.
+def move_slider(
+    page,
+    root,
+    index: int,
+    key: str,
+    timeout: float = 2.0,
+    readout: str = ".course-matrix",
+    sliders: int = 3,
+) -> dict:
+    """Press ``key`` on slider ``index`` and wait until both the readout and the image changed.
 
-    Returns ``{"image_ms", "readout_ms", "before", "after"}``: the times from the keydown event
-    to the first animation frame with new figure pixels and with a new matrix text.
+    ``readout`` is the CSS selector of the readout to watch (the matrix by default), ``sliders``
+    the explorer's number of sliders. Returns ``{"image_ms", "readout_ms", "before", "after"}``:
+    the times from the keydown event to the first animation frame with new figure pixels and
+    with a new readout text, and :func:`explorer_state` before and after.
     """
+    readout_name = "the matrix readout" if readout == ".course-matrix" else f"the readout {readout}"
     handle = root.locator(f".course-slider-{index} .noUi-handle")
-    before = explorer_state(root)
-    root.evaluate(_WATCH_JS)
+    before = explorer_state(root, sliders)
+    root.evaluate(_WATCH_JS, readout)
     handle.focus()
     page.keyboard.press(key)
     try:
@@ -935,14 +1058,14 @@ def move_slider(page, root, index: int, key: str, timeout: float = 2.0) -> dict:
             if watch["tImage"] is None:
                 lost.append("the figure's image")
             if watch["tText"] is None:
-                lost.append("the matrix readout")
+                lost.append(readout_name)
             what = " and ".join(lost) + " did not change"
         raise BrowserTestError(
             f"after {key} on slider {index} (value {before['angles'][index]}), {what} "
             f"within {timeout:.0f} s"
         ) from exc
     watch = page.evaluate("() => window.__courseWatch")
-    after = explorer_state(root)
+    after = explorer_state(root, sliders)
     return {
         "image_ms": watch["tImage"] - watch["t0"],
         "readout_ms": watch["tText"] - watch["t0"],

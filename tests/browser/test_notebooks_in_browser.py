@@ -8,6 +8,13 @@ nbval runs only the kernel. These tests drive headless Chromium on a private Jup
 * a key press on a slider of the dice explorer changes the figure within 2 s and the matrix
   readout to what ``course_lib.matrix_from_euler`` gives for the new angle; the median latency
   from key press to new image over 10 presses is printed in the terminal summary;
+* every notebook in ``notebooks/`` (found by a glob) runs to the end with none of those
+  problems, and every explorer the kernel displays is rendered with its ipympl figure painted; a
+  failure names the notebook and the cell;
+* the same key presses on the first axis-angle explorer of 04 (its angle phi) and the first
+  quaternion explorer of 09 (its t) change the figure within 2 s and the readouts to what
+  ``course_lib.matrix_from_axis_angle`` and ``course_lib.slerp`` give for the sliders shown; their
+  median latencies are printed too (not a pass/fail criterion);
 * every link to a notebook in ``00_start_here`` resolves;
 * the detectors themselves fire on a notebook that shows the failures students meet, and a dead
   kernel ends the wait at once.
@@ -17,10 +24,14 @@ Screenshots go to ``test-artifacts/browser/``.
 
 from __future__ import annotations
 
+import contextlib
+import dataclasses
 import os
+import re
 import statistics
 import time
 import urllib.parse
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -28,14 +39,17 @@ import pytest
 from fixture_notebooks import BROKEN_OUTPUTS, EXPLORER_FIXTURE, KERNEL_DIES
 from jupyter_harness import (
     REPO_ROOT,
+    WIDGET_HINT,
     BrowserTestError,
     KernelDied,
     anchor_matches,
     canvas_render_state,
     disable_lab_plugins,
     explorer_state,
+    explorers_on_page,
     first_explorer,
     frame_from_label,
+    is_timeout,
     kernel_trouble,
     move_slider,
     notebook_links_in_source,
@@ -108,12 +122,17 @@ def assert_gimbal_mark_matches_library(state: dict, when: str) -> None:
     )
 
 
-def run_notebook(page, server, path: str, run_timeout: float) -> list[int]:
-    """Open, Run All, wait; returns the indices of the cells meant to raise."""
+def run_notebook_state(page, server, path: str, run_timeout: float) -> dict:
+    """Open, Run All, wait; returns the last panel state (see ``wait_all_cells_ran``)."""
     open_notebook(page, server, path)
     wait_kernel_ready(page, path, timeout=60)
     run_all_cells(page)
-    state = wait_all_cells_ran(page, path, timeout=run_timeout)
+    return wait_all_cells_ran(page, path, timeout=run_timeout)
+
+
+def run_notebook(page, server, path: str, run_timeout: float) -> list[int]:
+    """Open, Run All, wait; returns the indices of the cells meant to raise."""
+    state = run_notebook_state(page, server, path, run_timeout)
     return [c["index"] for c in state["cells"] if c["expectsError"]]
 
 
@@ -224,6 +243,279 @@ def test_start_here_links_to_notebooks_resolve(lab_page, jupyter_server, browser
         f"00_start_here: {len(links)} link(s) to notebooks, all resolve, a click opens "
         f"{target}; screenshot {shot}"
     )
+
+
+# ----------------------------------------------------------------------------------------------
+# Every course notebook and every explorer in it; the axis-angle and quaternion explorers driven
+# by the keyboard as the dice explorer is above
+# ----------------------------------------------------------------------------------------------
+
+AXIS_ANGLE_NOTEBOOK = "notebooks/04_rodrigues_axis_angle.ipynb"
+QUATERNION_NOTEBOOK = "notebooks/09_quaternions.ipynb"
+DRIVEN_MOVES = 6
+EXPLORERS_TIMEOUT = 30.0  # s after Run All for every explorer the kernel displayed to render
+
+
+@contextlib.contextmanager
+def failures_name(prefix: str):
+    """Put ``prefix`` (the notebook, and the cell where known) in front of a failure's message."""
+    try:
+        yield
+    except BrowserTestError as exc:
+        raise type(exc)(f"{prefix}: {exc}") from exc
+    except Exception as exc:
+        if not is_timeout(exc):
+            raise
+        first = " ".join(str(exc).splitlines()[:2])
+        raise BrowserTestError(f"{prefix}: {first}") from exc
+
+
+def _with_cell_heads(problems: list[str], heads: dict) -> str:
+    """The problems, then the first line of each cell they name ("(cell 12)")."""
+    cells = sorted(
+        {
+            int(i)
+            for p in problems
+            for m in re.finditer(r"\(cells? ([\d, ]+)\)", p)
+            for i in m.group(1).split(", ")
+        }
+    )
+    named = [f"cell {i}: {heads[i]!r}" for i in cells if i in heads]
+    return "; ".join(problems) + (f" [{'; '.join(named)}]" if named else "")
+
+
+def check_every_explorer(page, path: str, state: dict, meant_to_raise: list[int]) -> list[dict]:
+    """Every explorer the kernel displayed is rendered, and every ipympl figure (each explorer's
+    and any other) is painted as an image; returns the explorers found (``explorers_on_page``).
+
+    A failure names the notebook, the cell (model index and first line) and the explorer kind.
+    """
+    heads = {c["index"]: c["head"] for c in state["cells"]}
+    expected = {c["index"]: c["explorers"] for c in state["cells"] if c["explorers"]}
+    deadline = time.monotonic() + EXPLORERS_TIMEOUT
+    while True:
+        seen = explorers_on_page(page)
+        shown = Counter(e["cell"] for e in seen["explorers"])
+        missing = [cell for cell, n in expected.items() if shown[cell] < n]
+        if not missing or time.monotonic() > deadline:
+            break
+        time.sleep(0.2)
+    if missing:
+        problems = visible_problems(page, skip_cells=meant_to_raise)
+        counts = page.locator(".jp-NotebookPanel:visible").first.evaluate(
+            "(p) => ({widgets: p.querySelectorAll('.jupyter-widgets').length,"
+            " images: p.querySelectorAll('.jp-OutputArea-output .jp-RenderedImage img').length})"
+        )
+        if counts["widgets"] == 0:
+            problems.append(
+                f"the page shows no widget at all ({counts['images']} static picture(s))"
+            )
+        raise BrowserTestError(
+            f"{path}: not every explorer was rendered {EXPLORERS_TIMEOUT:.0f} s after Run All: "
+            + "; ".join(
+                f"cell {cell} ({heads[cell]!r}) displayed {expected[cell]} explorer(s), the page "
+                f"renders {shown[cell]}"
+                for cell in missing
+            )
+            + (" - the page shows: " + _with_cell_heads(problems, heads) if problems else "")
+            + f". {WIDGET_HINT}"
+        )
+    panel = page.locator(".jp-NotebookPanel:visible").first
+    for explorer in seen["explorers"]:
+        root = panel.locator(".course-explorer").nth(explorer["nth"])
+        cell = explorer["cell"]
+        with failures_name(
+            f"{path}, cell {cell} ({heads.get(cell, '?')!r}), {explorer['kind']} explorer"
+        ):
+            root.scroll_into_view_if_needed(timeout=10_000)
+            wait_canvas_image(root, timeout=15)
+    for figure in seen["figures"]:
+        if figure["inExplorer"]:
+            continue
+        cell = figure["cell"]
+        with failures_name(f"{path}, cell {cell} ({heads.get(cell, '?')!r}), ipympl figure"):
+            scope = panel.locator(".jupyter-matplotlib").nth(figure["nth"])
+            scope.scroll_into_view_if_needed(timeout=10_000)
+            wait_canvas_image(scope, timeout=15)
+    return seen["explorers"]
+
+
+def _readout_difference(shown, expected) -> float:
+    return float(np.max(np.abs(np.asarray(shown, dtype=float) - np.asarray(expected))))
+
+
+def assert_axis_angle_readout_matches_library(state: dict, when: str) -> None:
+    """The matrix readout is matrix_from_axis_angle(k, phi) for the sliders shown: the axis' polar
+    angle from Z_A, its azimuth from X_A (k = cartesian_from_spherical((1, polar, azimuth))) and
+    phi, in degrees."""
+    import course_lib
+
+    polar, azimuth, phi = state["values"]
+    k = course_lib.cartesian_from_spherical([1.0, np.radians(polar), np.radians(azimuth)])
+    expected = course_lib.matrix_from_axis_angle(k, np.radians(phi))
+    worst = _readout_difference(state["matrix"], expected)
+    assert worst <= READOUT_TOL, (
+        f"{when}: the matrix readout {state['matrix_text']} does not match "
+        f"course_lib.matrix_from_axis_angle(k={np.round(k, 4).tolist()}, phi={phi} deg) for the "
+        f"sliders polar {polar} deg, azimuth {azimuth} deg = {np.round(expected, 4).tolist()} "
+        f"(largest difference {worst:.2g})"
+    )
+
+
+def quaternion_explorer_ends() -> tuple[np.ndarray, np.ndarray]:
+    """q0 and q1 of ``quaternion_explorer()`` called without arguments (its defaults)."""
+    import inspect
+
+    from course_lib.widgets import quaternion_explorer
+
+    params = inspect.signature(quaternion_explorer).parameters
+    return (np.asarray(params["q0"].default, float), np.asarray(params["q1"].default, float))
+
+
+def assert_quaternion_readout_matches_library(state: dict, when: str) -> None:
+    """The quaternion readout is course_lib.slerp(q0, q1, t) (e0 >= 0) for the t shown, with the
+    explorer's default q0, q1; the matrix readout is its matrix_from_euler_parameters."""
+    import course_lib
+
+    (t,) = state["values"]
+    q0, q1 = quaternion_explorer_ends()
+    q = np.asarray(course_lib.slerp(q0, q1, t), dtype=float)
+    q = -q if q[0] < 0 else q
+    assert state["quaternion"] is not None and len(state["quaternion"]) == 4, (
+        f"{when}: the quaternion readout (.course-quaternion td[data-index]) shows "
+        f"{state['quaternion_text']}, expected 4 entries"
+    )
+    worst = _readout_difference(state["quaternion"], q)
+    assert worst <= READOUT_TOL, (
+        f"{when}: the quaternion readout {state['quaternion_text']} does not match "
+        f"course_lib.slerp({np.round(q0, 4).tolist()}, {np.round(q1, 4).tolist()}, t={t}) = "
+        f"{np.round(q, 4).tolist()} (largest difference {worst:.2g}; q0, q1 are the defaults "
+        "of quaternion_explorer(): does the notebook pass others?)"
+    )
+    expected = course_lib.matrix_from_euler_parameters(q)
+    worst = _readout_difference(state["matrix"], expected)
+    assert worst <= READOUT_TOL, (
+        f"{when}: the matrix readout {state['matrix_text']} does not match "
+        f"course_lib.matrix_from_euler_parameters({np.round(q, 4).tolist()}) = "
+        f"{np.round(expected, 4).tolist()} (largest difference {worst:.2g})"
+    )
+
+
+@dataclasses.dataclass(frozen=True)
+class DrivenExplorer:
+    """How to drive the first explorer of a kind in a notebook (hooks from course_lib.widgets)."""
+
+    kind: str  # "axis-angle" -> .course-axis-angle-explorer
+    sliders: int  # how many sliders it has
+    slider: int  # the one moved by the keys
+    slider_name: str
+    step: float  # its step (widgets.py)
+    readout: str  # the readout watched for the latency
+    check: object  # (state, when) -> None, asserts the readouts against the library
+
+
+DRIVEN = {
+    AXIS_ANGLE_NOTEBOOK: DrivenExplorer(
+        kind="axis-angle",
+        sliders=3,  # polar angle of the axis from Z_A, its azimuth from X_A, phi
+        slider=2,
+        slider_name="rotation angle phi",
+        step=1.0,
+        readout=".course-matrix",
+        check=assert_axis_angle_readout_matches_library,
+    ),
+    QUATERNION_NOTEBOOK: DrivenExplorer(
+        kind="quaternion",
+        sliders=1,  # t, from q0 (t = 0) to q1 (t = 1)
+        slider=0,
+        slider_name="slerp parameter t",
+        step=0.01,
+        readout=".course-quaternion",
+        check=assert_quaternion_readout_matches_library,
+    ),
+}
+
+
+def drive_explorer(page, path: str, how: DrivenExplorer, meant_to_raise, report: list) -> None:
+    """Move one slider of the first explorer of ``how.kind`` with DRIVEN_MOVES arrow keys; after
+    each, the figure's image and the watched readout change within 2 s and the readouts match
+    the library. Saves screenshots before and after; reports the median latencies."""
+    tag = f"{Path(path).stem}-{how.kind}"
+    name = f"{how.kind} explorer"
+    root = first_explorer(page, selector=f".course-{how.kind}-explorer", name=name)
+    wait_canvas_image(root, timeout=15)
+    state = explorer_state(root, how.sliders)
+    how.check(state, f"{path}, {name}, before any move")
+    before_shot = save_screenshot(root, f"{tag}-explorer-before.png")
+
+    # One step at a time, away from the nearer end of the slider's range.
+    slider = state["sliders"][how.slider]
+    room = slider["exact"] + DRIVEN_MOVES * how.step <= slider["max"] + 1e-9
+    key, sign = ("ArrowRight", 1) if room else ("ArrowLeft", -1)
+    image_ms, readout_ms = [], []
+    for move in range(DRIVEN_MOVES):
+        when = f"{path}, {name}, move {move + 1} ({key} on slider {how.slider})"
+        result = move_slider(
+            page, root, how.slider, key, timeout=2.0, readout=how.readout, sliders=how.sliders
+        )
+        before, after = result["before"]["values"], result["after"]["values"]
+        moved = after[how.slider] - before[how.slider]
+        assert abs(moved - sign * how.step) <= 1e-6 * max(1.0, how.step), (
+            f"{when}: the slider went from {before[how.slider]} to {after[how.slider]}, "
+            f"expected one step of {sign * how.step}"
+        )
+        others = [v for i, v in enumerate(after) if i != how.slider]
+        assert others == [v for i, v in enumerate(before) if i != how.slider], (
+            f"{when}: another slider moved too ({before} -> {after})"
+        )
+        how.check(result["after"], when)
+        image_ms.append(result["image_ms"])
+        readout_ms.append(result["readout_ms"])
+
+    after_shot = save_screenshot(root, f"{tag}-explorer-after.png")
+    problems = visible_problems(page, skip_cells=meant_to_raise)
+    assert not problems, f"{path} after the slider moves: " + "; ".join(problems)
+    report.append(
+        f"{tag}: slider {how.slider} ({how.slider_name}) by {key} -> updated figure image: "
+        f"median {statistics.median(image_ms):.0f} ms over {DRIVEN_MOVES} key presses (min "
+        f"{min(image_ms):.0f}, max {max(image_ms):.0f}); -> {how.readout} readout: median "
+        f"{statistics.median(readout_ms):.0f} ms; load average {os.getloadavg()[0]:.1f}"
+    )
+    report.append(f"{tag}: screenshots {before_shot} and {after_shot.name}")
+
+
+COURSE_NOTEBOOKS = sorted(
+    {p.relative_to(REPO_ROOT).as_posix() for p in (REPO_ROOT / "notebooks").glob("*.ipynb")}
+    | set(DRIVEN)  # a driven notebook that is gone fails in require_notebook, not silently
+)
+
+
+@pytest.mark.parametrize("path", COURSE_NOTEBOOKS, ids=lambda path: Path(path).stem)
+def test_notebook_runs_and_its_explorers_work(lab_page, jupyter_server, browser_report, path):
+    """Run All; no error output, no widget error, no widget or figure shown as text; every
+    explorer rendered with its ipympl figure painted. In 04 and 09 the first axis-angle or
+    quaternion explorer is also driven by the keyboard (``DRIVEN``)."""
+    require_notebook(path)
+    t0 = time.monotonic()
+    with failures_name(path):
+        state = run_notebook_state(lab_page, jupyter_server, path, run_timeout=120)
+    ran_s = time.monotonic() - t0
+    meant_to_raise = [c["index"] for c in state["cells"] if c["expectsError"]]
+    explorers = check_every_explorer(lab_page, path, state, meant_to_raise)
+    problems = visible_problems(lab_page, skip_cells=meant_to_raise)
+    heads = {c["index"]: c["head"] for c in state["cells"]}
+    assert not problems, f"{path} after Run All: " + _with_cell_heads(problems, heads)
+    browser_report.append(
+        f"{Path(path).stem}: open + Run All {ran_s:.1f} s, no errors; "
+        f"{len(explorers)} explorer(s) painted"
+        + (
+            ": " + ", ".join(f"{e['kind']} in cell {e['cell']}" for e in explorers)
+            if explorers
+            else ""
+        )
+    )
+    if path in DRIVEN:
+        drive_explorer(lab_page, path, DRIVEN[path], meant_to_raise, browser_report)
 
 
 # ----------------------------------------------------------------------------------------------
