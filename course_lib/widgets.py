@@ -17,8 +17,10 @@ orientation with the library, moves the existing artists in place and redraws.
 How the picture reaches the screen
 ----------------------------------
 * With ipympl (``%matplotlib widget``) the figure's canvas is itself a widget in the layout and
-  is redrawn with ``canvas.draw()`` at once (``draw_idle()`` would first ask the browser for the
-  redraw, a round trip of 30-50 ms): no flicker, and the picture can be turned with the mouse.
+  is redrawn with ``canvas.draw()`` at once once the browser side of the canvas is running
+  (``draw_idle()`` would first ask the browser for the redraw, a round trip of 30-50 ms; before
+  the browser side has started, ``draw_idle()`` is used): no flicker, and the picture can be
+  turned with the mouse.
   Slider events do not pile up, because the ipywidgets frontend waits for the kernel's reply
   before it sends the next value.
 * Otherwise (inline backend, a static render, a kernel without the widget frontend) the same
@@ -313,7 +315,14 @@ class _Explorer:
 
     def _draw(self):
         if self.render == "ipympl":
-            self.figure.canvas.draw()  # at once: draw_idle costs a browser round trip
+            canvas = self.figure.canvas
+            if getattr(canvas, "syncing_data_url", True):
+                # The browser side has not started yet (or there is none, as under nbconvert):
+                # let it ask for the picture. Drawing now would store an image that ipympl
+                # 0.10 encodes without its data-URL prefix, and the browser could not show it.
+                canvas.draw_idle()
+            else:
+                canvas.draw()  # at once: draw_idle() would cost a round trip to the browser
         elif self.render == "image":
             self._image.value = self._png()
 
