@@ -6,6 +6,7 @@ and a short ``--timeout``; each test then looks at its own submission in the JSO
 """
 
 import asyncio
+import concurrent.futures
 import copy
 import csv
 import hashlib
@@ -378,7 +379,9 @@ def test_the_grader_also_runs_inside_a_running_event_loop(tmp_path, capsys):
     async def a_notebook_cell():
         return grade.main([str(bad)])
 
-    assert asyncio.run(a_notebook_cell()) == 1
+    # A thread of its own, so that the test's loop is the only one, whatever ran before it.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        assert pool.submit(asyncio.run, a_notebook_cell()).result() == 1
     err = capsys.readouterr().err
     assert "is not valid JSON" in err
     assert "asyncio.run() cannot be called" not in err
