@@ -5,8 +5,6 @@ names the argument, says what is wrong and by how much. Nothing is silently repa
 the docstrings promise (for example, a rotation axis is normalised).
 """
 
-import math
-
 import numpy as np
 
 #: Largest accepted deviation of a rotation matrix from orthonormality, ``max|R^T R - U|``, and of
@@ -204,8 +202,3 @@ def check_frame(frame):
             f"axes of {{A}}), got {frame!r}"
         )
     return frame
-
-
-def is_scalar_like(x):
-    """True for a Python/NumPy scalar (fast paths use the math module for these)."""
-    return isinstance(x, (int, float, np.floating, np.integer)) and math.isfinite(x)

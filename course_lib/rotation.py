@@ -18,6 +18,7 @@ import math
 
 import numpy as np
 
+from ._entries import PLANE
 from ._validate import (
     ORTHONORMALITY_TOL,
     as_angle,
@@ -38,10 +39,6 @@ __all__ = [
     "ORTHONORMALITY_TOL",
 ]
 
-# Positions of (c, -s, s) in R about X, Y, Z: (row, col) of cos entries and the signed sin entries.
-# About axis i the plane is (n1, n2) = (i+1, i+2) mod 3 and R e_n1 = c e_n1 + s e_n2.
-_PLANE = ((1, 2), (2, 0), (0, 1))
-
 
 def _rot(axis, phi, name):
     if type(phi) is float or type(phi) is int:  # fast path: classroom loops call this a lot
@@ -56,7 +53,7 @@ def _rot(axis, phi, name):
     phi = as_angle(phi, name)
     c, s = np.cos(phi), np.sin(phi)
     R = np.zeros(phi.shape + (3, 3))
-    n1, n2 = _PLANE[axis]
+    n1, n2 = PLANE[axis]  # R e_n1 = c e_n1 + s e_n2
     R[..., axis, axis] = 1.0
     R[..., n1, n1] = c
     R[..., n2, n2] = c
