@@ -75,13 +75,13 @@ def determinant(R):
     )
 
 
-def _where(err_mask):
+def _where(err_mask, noun="matrices"):
     """Describe the first offending batch index, for error messages."""
     if err_mask.ndim == 0:
         return ""
     idx = tuple(int(i) for i in np.argwhere(err_mask)[0])
     n = int(np.count_nonzero(err_mask))
-    return f" (at batch index {idx}; {n} of {err_mask.size} matrices)"
+    return f" (at batch index {idx}; {n} of {err_mask.size} {noun})"
 
 
 def check_rotation_matrix(R, name="R", tol=ORTHONORMALITY_TOL):
@@ -130,7 +130,7 @@ def check_axis(k, name="k"):
     small = n < ZERO_LENGTH_TOL
     if np.any(small):
         raise ValueError(
-            f"{name} has zero length (|{name}| = {float(np.min(n)):.3g}){_where(small)}; "
+            f"{name} has zero length (|{name}| = {float(np.min(n)):.3g}){_where(small, 'axes')}; "
             "a rotation axis needs a direction"
         )
     return k / n[..., None]
@@ -144,7 +144,7 @@ def check_quaternion(q, name="q"):
     if np.any(small):
         raise ValueError(
             f"{name} is the zero quaternion (|{name}| = {float(np.min(n)):.3g})"
-            f"{_where(small)}; it has no inverse and describes no rotation"
+            f"{_where(small, 'quaternions')}; it has no inverse and describes no rotation"
         )
     return q
 
@@ -161,7 +161,8 @@ def check_unit_quaternion(q, name="eps", tol=UNIT_NORM_TOL):
         v = float(n[bad].flat[0]) if n.ndim else float(n)
         raise ValueError(
             f"{name} is not a unit quaternion: |{name}| = {v:.6g}, off by {abs(v - 1):.3g} "
-            f"(tolerance {tol:g}){_where(bad)}; Euler parameters satisfy sum(eps**2) = 1, "
+            f"(tolerance {tol:g}){_where(bad, 'quaternions')}; Euler parameters satisfy "
+            "sum(eps**2) = 1, "
             f"divide by the norm first"
         )
     return q / n[..., None]
