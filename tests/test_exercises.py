@@ -472,3 +472,15 @@ def test_importing_the_exercises_stays_light():
         "assert not heavy, heavy\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_expect_matrix_names_a_known_mistake_and_never_flags_the_right_answer():
+    from course_lib.exercises import Failed, expect_matrix
+
+    right, wrong = np.eye(3), np.diag([1.0, -1.0, -1.0])
+    mistakes = [(wrong, " is the half turn about X")]
+    with pytest.raises(Failed, match=r"^R\(0\) is the half turn about X$"):
+        expect_matrix(wrong, right, "R(0)", mistakes=mistakes)
+    assert np.array_equal(expect_matrix(right, right, "R(0)", mistakes=[(right, " no")]), right)
+    with pytest.raises(Failed, match="entry"):  # not a listed mistake: the generic diagnosis
+        expect_matrix(np.diag([1.0, 2.0, 1.0]), right, "R(0)", mistakes=mistakes)

@@ -6,7 +6,7 @@ Private module; the public names are re-exported by :mod:`course_lib.exercises`.
 from __future__ import annotations
 
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -333,6 +333,7 @@ def expect_matrix(
     atol: float = 1e-9,
     rtol: float = 1e-9,
     require_ndarray: bool = False,
+    mistakes: Sequence[tuple[Any, str]] = (),
 ) -> np.ndarray:
     """Check a matrix (or a batch of matrices, shape ``(..., m, n)``) against ``expected``.
 
@@ -341,11 +342,19 @@ def expect_matrix(
     answer ("you returned the transpose"), a wrong shape, a non-array, NaN and None.
     ``hint_fn(index, got, expected)`` receives ``index = (row, col)`` and the offending matrix
     and may return a hint appended to the message, e.g. ``"look at where +sin(phi) sits in
-    R(Y, phi)"``. Returns ``got`` as a float array when it is right.
+    R(Y, phi)"``. ``mistakes`` lists known wrong answers as ``(matrix, text)`` pairs: a wrong
+    answer equal to one of them (``np.allclose``) fails with ``what + text`` instead, e.g.
+    ``(course_lib.matrix_from_euler(t, "XYZ", "space"), " is the space-fixed matrix")``.
+    Returns ``got`` as a float array when it is right.
     """
     exp = np.asarray(expected)
     if exp.ndim < 2:
         raise ValueError(f"expect_matrix needs a matrix as expected value, got shape {exp.shape}")
+    arr = as_array(got, shape=exp.shape) if mistakes else None
+    if arr is not None and not np.allclose(arr, exp):
+        for value, text in mistakes:
+            if np.allclose(arr, value):
+                raise Failed(f"{what}{text}")
     return _compare(got, expected, what, atol, rtol, True, hint_fn, require_ndarray)
 
 

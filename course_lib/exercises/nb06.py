@@ -14,7 +14,6 @@ import course_lib
 
 from . import (
     Failed,
-    as_array,
     as_number,
     call_with,
     describe_call,
@@ -85,26 +84,27 @@ def _xyz_hint(index, got, expected):
     )
 
 
+_RADIANS_ALREADY = (
+    ": the angles are already in radians - do not convert them with np.radians (or math.radians)"
+)
+
+
 @exercise("06-1", "xyz_matrix", points=2, title="the body-fixed X-Y-Z matrix")
 def check_xyz_matrix(answer):
     cases = [tuple(LECTURE_XYZ)] + [tuple(random_angles(3)) for _ in range(5)]
     for t in cases:
         got = call_with(answer, *t)
         what = describe_call("xyz_matrix", *t)
+        mistakes = [
+            (
+                course_lib.matrix_from_euler(t, "XYZ", "space"),
+                " is Rz(t3) Ry(t2) Rx(t1), the space-fixed X-Y-Z matrix. Rotations about the "
+                "moving (body) axes post-multiply: R = Rx(t1) Ry(t2) Rz(t3)",
+            ),
+            (course_lib.matrix_from_euler(np.radians(t), "XYZ", "body"), _RADIANS_ALREADY),
+        ]
         expected = course_lib.matrix_from_euler(t, "XYZ", "body")
-        arr = as_array(got, shape=(3, 3))
-        if arr is not None and not np.allclose(arr, expected):
-            if np.allclose(arr, course_lib.matrix_from_euler(t, "XYZ", "space")):
-                raise Failed(
-                    f"{what} is Rz(t3) Ry(t2) Rx(t1), the space-fixed X-Y-Z matrix. Rotations "
-                    "about the moving (body) axes post-multiply: R = Rx(t1) Ry(t2) Rz(t3)"
-                )
-            if np.allclose(arr, course_lib.matrix_from_euler(np.radians(t), "XYZ", "body")):
-                raise Failed(
-                    f"{what}: the angles are already in radians - do not convert them with "
-                    "np.radians (or math.radians)"
-                )
-        expect_matrix(got, expected, what, hint_fn=_xyz_hint)
+        expect_matrix(got, expected, what, hint_fn=_xyz_hint, mistakes=mistakes)
     return "xyz_matrix is Rx(t1) Ry(t2) Rz(t3), the lecture's nine entries"
 
 

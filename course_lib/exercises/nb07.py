@@ -13,7 +13,6 @@ import course_lib
 
 from . import (
     Failed,
-    as_array,
     as_number,
     call_with,
     describe_call,
@@ -103,25 +102,25 @@ def check_space_xyz(answer):
     for t in cases:
         got = call_with(answer, *t)
         what = describe_call("space_xyz", *t)
+        mistakes = [
+            (
+                course_lib.matrix_from_euler(t, "XYZ", "body"),
+                " is Rx(t1) Ry(t2) Rz(t3), the body-fixed X-Y-Z matrix. A rotation about a "
+                "fixed axis of {A} pre-multiplies: R = Rz(t3) Ry(t2) Rx(t1)",
+            ),
+            (
+                course_lib.matrix_from_euler(t[::-1], "XYZ", "space"),
+                ": the angles are swapped - t1 is the angle about X_A and t3 the angle about "
+                "Z_A: R = Rz(t3) Ry(t2) Rx(t1)",
+            ),
+            (
+                course_lib.matrix_from_euler(np.radians(t), "XYZ", "space"),
+                ": the angles are already in radians - do not convert them with np.radians "
+                "(or math.radians)",
+            ),
+        ]
         expected = course_lib.matrix_from_euler(t, "XYZ", "space")
-        arr = as_array(got, shape=(3, 3))
-        if arr is not None and not np.allclose(arr, expected):
-            if np.allclose(arr, course_lib.matrix_from_euler(t, "XYZ", "body")):
-                raise Failed(
-                    f"{what} is Rx(t1) Ry(t2) Rz(t3), the body-fixed X-Y-Z matrix. A rotation "
-                    "about a fixed axis of {A} pre-multiplies: R = Rz(t3) Ry(t2) Rx(t1)"
-                )
-            if np.allclose(arr, course_lib.matrix_from_euler(t[::-1], "XYZ", "space")):
-                raise Failed(
-                    f"{what}: the angles are swapped - t1 is the angle about X_A and t3 the "
-                    "angle about Z_A: R = Rz(t3) Ry(t2) Rx(t1)"
-                )
-            if np.allclose(arr, course_lib.matrix_from_euler(np.radians(t), "XYZ", "space")):
-                raise Failed(
-                    f"{what}: the angles are already in radians - do not convert them with "
-                    "np.radians (or math.radians)"
-                )
-        expect_matrix(got, expected, what, hint_fn=_space_hint)
+        expect_matrix(got, expected, what, hint_fn=_space_hint, mistakes=mistakes)
     return "space_xyz is Rz(t3) Ry(t2) Rx(t1): each rotation about a fixed axis pre-multiplies"
 
 
