@@ -28,12 +28,18 @@ $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 
-$(VENV)/.setup-done: $(BIN)/python environment.txt pyproject.toml jupyter/overrides.d/course_lib.json
+$(VENV)/.setup-done: $(BIN)/python environment.txt pyproject.toml jupyter/overrides.d/course_lib.json \
+		jupyter/jupyter_server_config.d/course_lib.json
 	@echo ">>> installing the course requirements from environment.txt (first time: 1-3 minutes)"
 	$(BIN)/python -m pip install --quiet -r environment.txt
-	@# The course's JupyterLab setting (docs/deploying.md); `pip install -e .` installs no data file.
+	@# The course's JupyterLab setting and server extension (docs/deploying.md); `pip install -e .`
+	@# installs no data file.
 	@mkdir -p $(VENV)/share/jupyter/lab/settings/overrides.d
 	@cp jupyter/overrides.d/course_lib.json $(VENV)/share/jupyter/lab/settings/overrides.d/
+	@# The course's server extension (course_lib/server_extension.py: no Nagle delay on kernel
+	@# websockets), enabled for the server of this environment.
+	@mkdir -p $(VENV)/etc/jupyter/jupyter_server_config.d
+	@cp jupyter/jupyter_server_config.d/course_lib.json $(VENV)/etc/jupyter/jupyter_server_config.d/
 	@touch $@
 
 $(VENV)/.setup-test-done: $(VENV)/.setup-done

@@ -39,7 +39,7 @@ How the picture reaches the screen
   browser's resize and refresh requests after Run All) could therefore lose the full picture
   and paint the differences onto an empty canvas: a torn picture with ghosts of old labels
   that every later difference kept. A complete picture cannot be torn, and a lost one is
-  replaced by the next. It is encoded as a PNG with fast compression (about 2-3 ms,
+  replaced by the next. It is encoded as a PNG with fast compression (about 1 ms with ISA-L,
   :func:`_png_fast`).
 
   The canvas also starts with its size and a first picture as a data URL, as ipympl does for a
@@ -194,12 +194,38 @@ def _constant(value):
     return lambda: value
 
 
+def _fast_deflate():
+    """The fastest zlib-stream compressor at hand: ISA-L's level 1 (``isal``, about 0.4 ms for an
+    explorer's 640x480 picture) if installed, else the standard library's ``zlib`` level 1
+    (about 3-4 ms). Both produce the standard zlib stream that PNG needs."""
+    global _DEFLATE
+    if _DEFLATE is None:
+        try:
+            from isal import isal_zlib
+
+            def _DEFLATE(data):
+                return isal_zlib.compress(data, 1)
+
+            _DEFLATE.library = "isal"
+        except ImportError:
+
+            def _DEFLATE(data):
+                return zlib.compress(data, 1)
+
+            _DEFLATE.library = "zlib"
+    return _DEFLATE
+
+
+_DEFLATE = None
+
+
 def _png_fast(rgba):
-    """A PNG (RGBA, no filter, zlib level 1) of an RGBA pixel buffer (h, w, 4).
+    """A PNG (RGBA, no filter, fast compression) of an RGBA pixel buffer (h, w, 4).
 
     The rows are copied whole (one contiguous copy; dropping alpha would need a strided one that
-    costs as much as the compression), then compressed at zlib's fastest level: about 2-3 ms
-    for an explorer's 480x480 picture (30-40 kB), several times faster than PIL's default.
+    costs as much as the compression), then compressed by :func:`_fast_deflate`: about 1 ms in
+    all for an explorer's 640x480 picture (40-50 kB) with ``isal``, 4 ms with ``zlib``, against
+    20 ms or more for PIL's default.
     """
     px = np.ascontiguousarray(rgba, dtype=np.uint8)
     h, w = px.shape[:2]
@@ -215,7 +241,7 @@ def _png_fast(rgba):
     return (
         b"\x89PNG\r\n\x1a\n"
         + chunk(b"IHDR", header)
-        + chunk(b"IDAT", zlib.compress(raw, 1))
+        + chunk(b"IDAT", _fast_deflate()(raw))
         + chunk(b"IEND", b"")
     )
 

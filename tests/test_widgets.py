@@ -314,14 +314,23 @@ def test_every_slider_track_has_the_same_length(factory):
         assert (s.max - s.min) / W.SLIDER_TRACK_PX <= 1.5  # degrees (or t) per pixel
 
 
-def test_png_encoder_round_trips_the_pixels():
+@pytest.mark.parametrize("deflate", ["isal", "zlib"])
+def test_png_encoder_round_trips_the_pixels(monkeypatch, deflate):
+    """The PNG decodes to the same pixels with ISA-L's compressor and with zlib's fallback."""
+    import sys
+
     from PIL import Image
 
+    monkeypatch.setattr(W, "_DEFLATE", None)
+    if deflate == "zlib":
+        monkeypatch.setitem(sys.modules, "isal", None)  # import isal -> ImportError
     rng = np.random.default_rng(1)
     rgba = rng.integers(0, 256, size=(7, 5, 4), dtype=np.uint8)
+    rgba[2:5] = 255  # runs, as in a picture, besides noise
     png = W._png_fast(rgba)
     back = np.asarray(Image.open(__import__("io").BytesIO(png)).convert("RGBA"))
     np.testing.assert_array_equal(back, rgba)
+    assert W._fast_deflate().library == deflate
 
 
 @pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)

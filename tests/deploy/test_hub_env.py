@@ -62,6 +62,7 @@ pytestmark = [pytest.mark.browser, pytest.mark.slow]
 
 CACHE = REPO_ROOT / ".cache" / "hub-server-env"
 OVERRIDES = "jupyter/overrides.d/course_lib.json"
+SERVER_CONFIG = "jupyter/jupyter_server_config.d/course_lib.json"
 KERNELS_SETTINGS = "@jupyterlab/apputils-extension:kernels-settings"
 NOTEBOOK = "notebooks/06_euler_angles.ipynb"
 #: The server stack as repo2docker's lock file names it (conda names), pip names beside.
@@ -133,7 +134,13 @@ def hub_env(deploy_report) -> dict:
     lock, pins = repo2docker_pins()
     inputs = [
         REPO_ROOT / name
-        for name in ("requirements.txt", "environment.txt", "pyproject.toml", OVERRIDES)
+        for name in (
+            "requirements.txt",
+            "environment.txt",
+            "pyproject.toml",
+            OVERRIDES,
+            SERVER_CONFIG,
+        )
     ]
     key = hashlib.sha256(
         json.dumps([sys.version, pins] + [p.read_text() for p in inputs]).encode()
@@ -204,6 +211,16 @@ def test_hub_server_sends_no_widget_message_to_a_subshell(hub_server):
     assert default == "disabled", (
         f"commsOverSubshells is {default!r} in the hub server: {OVERRIDES} is not installed in "
         "<env>/share/jupyter/lab/settings/overrides.d (it comes with `pip install .`)"
+    )
+
+
+def test_hub_server_loads_the_course_server_extension(hub_server):
+    """``pip install .`` installs and enables course_lib.server_extension (kernel websockets
+    without Nagle's delay) for the hub's server."""
+    log = hub_server.log_path.read_text(errors="replace")
+    assert "kernel websockets send without Nagle's delay" in log, (
+        f"the hub server did not load course_lib.server_extension ({SERVER_CONFIG} is not in "
+        f"<env>/etc/jupyter/jupyter_server_config.d):\n{hub_server.log_tail()}"
     )
 
 

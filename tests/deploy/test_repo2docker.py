@@ -207,6 +207,23 @@ def test_build_installs_the_course_jupyterlab_setting(r2d):
         assert kernels["commsOverSubshells"] == "disabled", name
 
 
+def test_build_installs_the_course_server_extension(r2d):
+    """``pip install .`` installs the config that enables course_lib.server_extension into the
+    image's ``etc/jupyter/jupyter_server_config.d``."""
+    try:
+        import tomllib
+    except ImportError:  # Python 3.10
+        tomllib = pytest.importorskip("tomli")
+
+    pyproject = tomllib.loads((r2d["copy"] / "pyproject.toml").read_text())
+    files = pyproject["tool"]["setuptools"]["data-files"]
+    target = "etc/jupyter/jupyter_server_config.d"
+    assert target in files, f"pyproject.toml installs nothing into {target}"
+    for name in files[target]:
+        config = json.loads((r2d["copy"] / name).read_text())
+        assert config["ServerApp"]["jpserver_extensions"]["course_lib.server_extension"], name
+
+
 def test_build_runs_postbuild_which_makes_the_workspace(r2d):
     steps = run_steps(r2d["dockerfile"])
     pip = index_of(steps, r'pip install --no-cache-dir -r "?requirements\.txt"?')
