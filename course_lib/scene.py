@@ -22,6 +22,8 @@ Example
 ('3d', True)
 """
 
+import math
+
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
@@ -29,8 +31,8 @@ from matplotlib.cbook import _setattr_cm
 from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d import art3d
-from mpl_toolkits.mplot3d import proj3d as _proj3d
 
+from . import _fast3d
 from . import dice as _dice
 from ._validate import check_rotation_matrix
 from .camera import clearest_view
@@ -284,14 +286,8 @@ class _PixelText3D(art3d.Text3D):
         ):
             super().draw(renderer)
             return
-        proj = _proj3d._scale_proj_transform(
-            np.array([self._x], float),
-            np.array([self._y], float),
-            np.array([self._z], float),
-            self.axes,
-        )
-        x, y = self.get_transform().transform((float(proj[0][0]), float(proj[1][0])))
-        if not (np.isfinite(x) and np.isfinite(y)):
+        x, y = _fast3d.anchor_pixels(self)
+        if not (math.isfinite(x) and math.isfinite(y)):
             self.stale = False
             return
         image, dx, dy = self._look(renderer)
@@ -333,8 +329,6 @@ _PixelText3D._cache = {}
 
 def _render_label(text, dpi):
     """Render ``text`` (a Text3D) alone at an integer anchor into a small RGBA image."""
-    import math
-
     from matplotlib import text as mtext
     from matplotlib.transforms import IdentityTransform
 
@@ -400,8 +394,8 @@ class _Strokes:
 
     def __init__(self, ax):
         self.ax = ax
-        self.visible = art3d.Line3DCollection([], zorder=_Z_VISIBLE)
-        self.hidden = art3d.Line3DCollection([], zorder=_Z_HIDDEN, linestyle=(0, (2.0, 1.6)))
+        self.visible = _fast3d.Lines3D([], zorder=_Z_VISIBLE)
+        self.hidden = _fast3d.Lines3D([], zorder=_Z_HIDDEN, linestyle=(0, (2.0, 1.6)))
         self.visible.set_capstyle("butt")  # pieces meet end to end: no darker beads at joints
         ax.add_collection3d(self.visible, autolim=False)
         ax.add_collection3d(self.hidden, autolim=False)

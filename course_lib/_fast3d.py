@@ -1,0 +1,110 @@
+"""Faster projection for the moving artists of the 3-D pictures (drawing layer, private).
+
+An explorer redraws its moving artists on every slider change. matplotlib's 3-D artists project
+their points with numpy calls on small arrays (scale checks, masked arrays, padding with ones)
+on every draw, which cost more than the drawing itself for a label or a few line pieces. The
+helpers here give the same numbers with fewer calls: the projection matrix and the data
+transform are cached per draw as Python floats for single points (:func:`anchor_pixels`), and
+:class:`Lines3D` keeps its points padded for one matrix product. They fall back to matplotlib's
+own code for anything unusual (non-linear axes, masked points, clipping to the view limits).
+"""
+
+import numpy as np
+from matplotlib.path import Path
+from matplotlib.transforms import Affine2DBase
+from mpl_toolkits.mplot3d import art3d
+from mpl_toolkits.mplot3d import proj3d as _proj3d
+
+
+def anchor_pixels(text):
+    """The anchor's position on the canvas (pixels): projected by the axes' matrix ``M``,
+    then through the data transform. With linear axes and the axes' data transform (always,
+    in this course) this is a few multiplications in Python with the matrices cached per
+    draw, instead of numpy calls on one-element arrays; otherwise matplotlib's own path."""
+    ax = text.axes
+    transform = text.get_transform()
+    rows = _projection_rows(ax) if transform is ax.transData else None
+    frozen = transform.frozen() if rows is not None else None
+    if isinstance(frozen, Affine2DBase):
+        m0, m1, _, m3 = rows
+        a0, a1, _ = _affine_rows(frozen)
+        x, y, z = float(text._x), float(text._y), float(text._z)
+        w = m3[0] * x + m3[1] * y + m3[2] * z + m3[3]
+        px = (m0[0] * x + m0[1] * y + m0[2] * z + m0[3]) / w
+        py = (m1[0] * x + m1[1] * y + m1[2] * z + m1[3]) / w
+        return a0[0] * px + a0[1] * py + a0[2], a1[0] * px + a1[1] * py + a1[2]
+    proj = _proj3d._scale_proj_transform(
+        np.array([text._x], float),
+        np.array([text._y], float),
+        np.array([text._z], float),
+        ax,
+    )
+    x, y = transform.transform((float(proj[0][0]), float(proj[1][0])))
+    return float(x), float(y)
+
+
+def _projection_rows(ax):
+    """The 3-D axes' projection matrix ``ax.M`` as nested Python floats, or None when an axis
+    scale is not linear (then matplotlib's projection applies the scale first). Cached for the
+    matrix object: matplotlib makes a new one whenever the camera, limits or size change."""
+    M = getattr(ax, "M", None)
+    cache = getattr(ax, "_course_rows", None)
+    if cache is not None and cache[0] is M:
+        return cache[1]
+    linear = all(s == "linear" for s in (ax.get_xscale(), ax.get_yscale(), ax.get_zscale()))
+    rows = M.tolist() if (M is not None and linear) else None
+    ax._course_rows = (M, rows)
+    return rows
+
+
+_AFFINE_ROWS = {}
+
+
+def _affine_rows(affine):
+    """An affine transform's 3x3 matrix as nested Python floats (cached for the last one: during
+    an explorer's update every label shares one frozen data transform)."""
+    hit = _AFFINE_ROWS.get("last")
+    if hit is not None and hit[0] is affine:
+        return hit[1]
+    rows = affine.get_matrix().tolist()
+    _AFFINE_ROWS["last"] = (affine, rows)
+    return rows
+
+
+class Lines3D(art3d.Line3DCollection):
+    """A ``Line3DCollection`` that projects all its points with one matrix product.
+
+    matplotlib's ``do_3d_projection`` concatenates the polylines, checks the axis scales and
+    masks, pads the points with ones and splits the result again on every draw; here the padded
+    points and the split positions are kept from :meth:`set_segments` (the pieces change only
+    when the artist is updated), so a draw is one ``M @ points`` and the 2-D paths. The numbers
+    are those of matplotlib's own projection (the same product); masked points, clipping to the
+    view limits and non-linear axes take matplotlib's path.
+    """
+
+    def set_segments(self, segments):
+        super().set_segments(segments)
+        self._fast = None
+        if segments is None or any(np.ma.isMA(seg) for seg in segments):
+            return
+        lines = [np.asarray(seg, float).reshape(-1, 3) for seg in segments]
+        if not lines:
+            return
+        points = np.concatenate(lines)
+        padded = np.ones((4, len(points)))
+        padded[:3] = points.T
+        ends = np.cumsum([len(line) for line in lines])
+        self._fast = (padded, list(zip(ends - [len(line) for line in lines], ends, strict=True)))
+
+    def do_3d_projection(self):
+        fast = getattr(self, "_fast", None)
+        rows = _projection_rows(self.axes) if fast is not None else None
+        if rows is None or self._axlim_clip:
+            return super().do_3d_projection()
+        padded, bounds = fast
+        product = np.dot(self.axes.M, padded)
+        xyz = (product[:3] / product[3]).T
+        xy = xyz[:, :2]
+        self._paths = [Path(xy[a:b]) for a, b in bounds]
+        self.stale = True
+        return min(float(xyz[:, 2].min()), 1e9)
