@@ -5,11 +5,14 @@ their points with numpy calls on small arrays (scale checks, masked arrays, padd
 on every draw, which cost more than the drawing itself for a label or a few line pieces. The
 helpers here give the same numbers with fewer calls: the projection matrix and the data
 transform are cached per draw as Python floats for single points (:func:`anchor_pixels`), and
-:class:`Lines3D` keeps its points padded for one matrix product. They fall back to matplotlib's
+:class:`Lines3D` keeps its points padded for one matrix product, and :class:`Line3D` (markers)
+skips the masked arrays. They fall back to matplotlib's
 own code for anything unusual (non-linear axes, masked points, clipping to the view limits).
 """
 
 import numpy as np
+from matplotlib.artist import allow_rasterization
+from matplotlib.lines import Line2D
 from matplotlib.path import Path
 from matplotlib.transforms import Affine2DBase
 from mpl_toolkits.mplot3d import art3d
@@ -108,3 +111,26 @@ class Lines3D(art3d.Line3DCollection):
         self._paths = [Path(xy[a:b]) for a, b in bounds]
         self.stale = True
         return min(float(xyz[:, 2].min()), 1e9)
+
+
+class Line3D(art3d.Line3D):
+    """A ``Line3D`` (the markers of points Q, Q') projected with the same matrix product as
+    matplotlib's, without the masked arrays that its orthographic projection builds and the
+    line then unpacks again. Masked points, clipping and perspective take matplotlib's path."""
+
+    @allow_rasterization
+    def draw(self, renderer):
+        ax = self.axes
+        xs, ys, zs = self._verts3d
+        if (
+            _projection_rows(ax) is None
+            or self._axlim_clip
+            or not np.isinf(ax._focal_length)
+            or any(np.ma.isMA(v) for v in (xs, ys, zs))
+        ):
+            return super().draw(renderer)
+        vec = np.array([xs, ys, zs, np.ones_like(xs)], dtype=float)
+        product = np.dot(ax.M, vec)
+        self.set_data(product[0] / product[3], product[1] / product[3])
+        Line2D.draw(self, renderer)
+        self.stale = False

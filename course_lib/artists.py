@@ -26,6 +26,7 @@ from matplotlib.colors import to_rgba
 from matplotlib.patches import Rectangle
 from mpl_toolkits.mplot3d import art3d
 
+from . import _fast3d
 from . import dice as _dice
 from ._validate import check_rotation_matrix
 from .formatting import format_matrix
@@ -318,6 +319,7 @@ class PointArtist:
         self.labels = []
         for name, c in zip(names, self.colours, strict=True):
             (m,) = ax.plot([0], [0], [0], "o", color=c, markersize=markersize, zorder=_Z_LABEL)
+            m.__class__ = _fast3d.Line3D  # the same marker, projected faster
             t = _PixelText3D(0, 0, 0, name, zdir=None, fontsize=fontsize, color=c, zorder=_Z_LABEL)
             ax.add_artist(t)
             self.markers.append(m)
