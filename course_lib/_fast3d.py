@@ -99,6 +99,16 @@ class Lines3D(art3d.Line3DCollection):
         ends = np.cumsum([len(line) for line in lines])
         self._fast = (padded, list(zip(ends - [len(line) for line in lines], ends, strict=True)))
 
+    def set_polylines(self, points, bounds):
+        """Set the polylines as their points one after the other, (m, 3), and the (start, stop)
+        of each in them: what :meth:`set_segments` would keep, without splitting and joining."""
+        art3d.Line3DCollection.set_segments(self, [points[a:b] for a, b in bounds])
+        self._fast = None
+        if bounds:
+            padded = np.ones((4, len(points)))
+            padded[:3] = points.T
+            self._fast = (padded, bounds)
+
     def do_3d_projection(self):
         fast = getattr(self, "_fast", None)
         rows = _projection_rows(self.axes) if fast is not None else None

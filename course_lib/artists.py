@@ -42,6 +42,7 @@ from .scene import (
     _arrow_pieces,
     _dice_orientation,
     _FaceLabel,
+    _frame_arrows,
     _hidden,
     _PixelText3D,
     _Strokes,
@@ -219,11 +220,9 @@ class FrameArtist:
         self.R = R
         dice_R = _dice_orientation(dice_R, self.dice)
         view = _view_of(self.ax)
-        pieces, owner = _arrow_pieces(np.zeros(3), R.T, [self.length] * 3, view)
-        widths = np.full(len(pieces), self.linewidth)
-        self.strokes.set(pieces, self.colours[owner], widths, dice_R)
+        pieces, colours, widths, tips = _frame_arrows(self, R, view)  # {A}: computed once
+        self.strokes.set(pieces, colours, widths, dice_R)
         if self.labels:
-            tips = R.T * (self.length + 0.13)
             hidden = np.zeros(3, bool) if dice_R is None else _hidden(tips, dice_R, self.ax)
             for t, p, h in zip(self.labels, tips, hidden, strict=True):
                 t.set_position_3d(p)

@@ -285,16 +285,22 @@ def _hidden(p, R, d):
     p = p @ R  # rows R^T p: the points in the die's frame
     d = d @ R
     h = HALF_SIDE
-    with np.errstate(divide="ignore", invalid="ignore"):
+    if min(abs(c) for c in d.tolist()) >= 1e-15:  # the usual case: no slab parallel to the ray
         t0 = (-h - p) / d
         t1 = (h - p) / d
-    lo = np.minimum(t0, t1)
-    hi = np.maximum(t0, t1)
-    # an axis the ray is parallel to: inside the slab for every tau, or never
-    parallel = np.abs(d) < 1e-15
-    inside_slab = np.abs(p) <= h
-    lo = np.where(parallel, np.where(inside_slab, -np.inf, np.inf), lo)
-    hi = np.where(parallel, np.where(inside_slab, np.inf, -np.inf), hi)
+        lo = np.minimum(t0, t1)
+        hi = np.maximum(t0, t1)
+    else:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t0 = (-h - p) / d
+            t1 = (h - p) / d
+        lo = np.minimum(t0, t1)
+        hi = np.maximum(t0, t1)
+        # an axis the ray is parallel to: inside the slab for every tau, or never
+        parallel = np.abs(d) < 1e-15
+        inside_slab = np.abs(p) <= h
+        lo = np.where(parallel, np.where(inside_slab, -np.inf, np.inf), lo)
+        hi = np.where(parallel, np.where(inside_slab, np.inf, -np.inf), hi)
     enter = lo.max(axis=-1)
     leave = hi.min(axis=-1)
     return (enter <= leave) & (leave >= 0.0)

@@ -405,7 +405,7 @@ class _Strokes:
         if dice_R is None:
             hidden = np.zeros(len(pieces), dtype=bool)
         else:
-            hidden = _hidden(pieces.mean(axis=1), dice_R, self.ax)
+            hidden = _hidden(0.5 * (pieces[:, 0] + pieces[:, 1]), dice_R, self.ax)
         self.pieces = pieces
         self.hidden_mask = hidden
         key = (pieces.tobytes(), hidden.tobytes(), colours.tobytes(), widths.tobytes())
@@ -413,13 +413,14 @@ class _Strokes:
             return hidden  # as drawn last time (say, {A} while the die hides the same pieces)
         self._key = key
         for artist, mask, fade in ((self.visible, ~hidden, 1.0), (self.hidden, hidden, None)):
-            lines, first = _runs(pieces[mask], colours[mask], widths[mask])
-            c = colours[mask][first].copy()
+            w = widths[mask]
+            points, bounds, first = _runs(pieces[mask], colours[mask], w)
+            c = colours[mask][first]  # a copy (fancy indexing)
             if fade is None:
                 c[:, 3] *= _HIDDEN_ALPHA
-            artist.set_segments(lines)
+            artist.set_polylines(points, bounds)
             artist.set_color(c)
-            artist.set_linewidth(widths[mask][first] * (0.7 if fade is None else 1.0))
+            artist.set_linewidth(w[first] * (0.7 if fade is None else 1.0))
         return hidden
 
     @property
@@ -429,20 +430,40 @@ class _Strokes:
 
 def _runs(pieces, colours, widths):
     """Pieces that continue one another (same colour and width) joined into polylines: the
-    collection's cost grows with its number of paths, not points. Returns (polylines, index of
-    each polyline's first piece)."""
-    if len(pieces) == 0:
-        return [], np.zeros(0, dtype=int)
+    collection's cost grows with its number of paths, not points. Returns (the polylines'
+    points one after the other, (start, stop) of each polyline in them, index of each
+    polyline's first piece)."""
+    n = len(pieces)
+    if n == 0:
+        return np.zeros((0, 3)), [], np.zeros(0, dtype=int)
     joins = (
-        np.all(pieces[1:, 0] == pieces[:-1, 1], axis=1)
-        & np.all(colours[1:] == colours[:-1], axis=1)
+        (pieces[1:, 0] == pieces[:-1, 1]).all(axis=1)
+        & (colours[1:] == colours[:-1]).all(axis=1)
         & (widths[1:] == widths[:-1])
     )
-    first = np.concatenate([[0], np.flatnonzero(~joins) + 1])
-    ends = np.append(first[1:], len(pieces))
-    runs = zip(first, ends, strict=True)
-    lines = [np.vstack([pieces[a:b, 0], pieces[b - 1, 1:2]]) for a, b in runs]
-    return lines, first
+    first = np.flatnonzero(np.concatenate([[True], ~joins]))
+    ends = np.append(first[1:], n)
+    # polyline k: the start points of its pieces, then the end point of its last piece
+    index = np.insert(np.arange(n), ends, n + ends - 1)
+    points = np.concatenate([pieces[:, 0], pieces[:, 1]])[index]
+    k = np.arange(len(first))
+    bounds = list(zip((first + k).tolist(), (ends + k + 1).tolist(), strict=True))
+    return points, bounds, first
+
+
+def _frame_arrows(frame, R, view):
+    """(pieces, colours, widths, label anchors) of a FrameArtist's three arrows at ``R``, kept
+    on the artist while the frame, the camera and the style stay the same: a fixed frame such
+    as {A} computes them once."""
+    key = (R.tobytes(), view, frame.length, frame.linewidth, frame.colours.tobytes())
+    hit = getattr(frame, "_arrows", None)
+    if hit is None or hit[0] != key:
+        pieces, owner = _arrow_pieces(np.zeros(3), R.T, [frame.length] * 3, view)
+        widths = np.full(len(pieces), frame.linewidth)
+        tips = R.T * (frame.length + 0.13)
+        hit = (key, (pieces, frame.colours[owner], widths, tips))
+        frame._arrows = hit
+    return hit[1]
 
 
 def _arrow_pieces(origin, directions, lengths, view, head=0.12, pieces=_PIECES):
