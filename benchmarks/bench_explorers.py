@@ -5,9 +5,11 @@ explorer it prints the median over N slider changes of
 
 * **full draw** - the same change followed by a whole-figure ``figure.canvas.draw()``, as
   before blitting (for comparison).
-* **update** - the kernel's side of a change as the explorers make it: the callback moves the
-  artists, draws only them over the saved background (blitting) and encodes the complete
-  picture as PNG (what ipympl then sends). Target: <= 10 ms (CPU time).
+* **update** - the kernel's side of a slider move as the browser sends it: the callback moves
+  the artists, draws only them over the saved background (blitting) and encodes the complete
+  picture as PNG (what ipympl then sends). Target: <= 10 ms (CPU time). Also the median number
+  of widget messages a move sends (**msgs**): in a real kernel each one costs extra (JSON,
+  signing, zmq), which this headless run does not see.
 * **re-create** - what a naive ``interact`` does instead: build the explorer again (its figure,
   artists and widgets) and draw it (for comparison).
 
@@ -73,19 +75,51 @@ def bench_in_place(factory):
     return _median_ms(wall), _median_ms(cpu)
 
 
+def _count_messages():
+    """Count the widget messages sent (ipywidgets ``Widget._send``; here the comms are dummies).
+    Returns the list that each message appends to, and a function that undoes the counting."""
+    import ipywidgets
+
+    sent = []
+    original = ipywidgets.Widget._send
+
+    def counting(self, msg, buffers=None):
+        sent.append(msg.get("method"))
+        return original(self, msg, buffers=buffers)
+
+    ipywidgets.Widget._send = counting
+
+    def undo():
+        ipywidgets.Widget._send = original
+
+    return sent, undo
+
+
 def bench_update(factory):
-    """Median wall-clock and CPU time of one slider change with the picture: the callback
+    """Median wall-clock and CPU time of one slider move with the picture, and the median
+    number of widget messages it sends. The move is made as the browser makes it
+    (``set_state`` with the slider's whole steps, so ipywidgets' echo counts too); the callback
     recomputes, fills the readouts, draws the moving artists over the saved background
-    (blitting) and encodes the complete picture as PNG - the kernel's side of an update."""
+    (blitting) and encodes the complete picture as PNG - the kernel's side of an update. With
+    ipympl the picture is one message too (a binary comm message instead of the Image
+    widget's)."""
     ex = factory(render="image")
-    wall, cpu = [], []
-    for i, v in _values(ex):
-        t0, c0 = time.perf_counter(), time.process_time()
-        ex.sliders[i].value = v
-        wall.append(time.perf_counter() - t0)
-        cpu.append(time.process_time() - c0)
+    wall, cpu, messages = [], [], []
+    sent, undo = _count_messages()
+    try:
+        for i, v in _values(ex):
+            s = ex.sliders[i]
+            steps = int(round(v / s.unit))
+            del sent[:]
+            t0, c0 = time.perf_counter(), time.process_time()
+            s.set_state({"value": steps})
+            wall.append(time.perf_counter() - t0)
+            cpu.append(time.process_time() - c0)
+            messages.append(len(sent))
+    finally:
+        undo()
     assert ex._background is not None, "the update did not blit"
-    return _median_ms(wall), _median_ms(cpu)
+    return _median_ms(wall), _median_ms(cpu), statistics.median(messages)
 
 
 def bench_recreate(factory):
@@ -126,22 +160,27 @@ def main():
         f"{UPDATE_TARGET_MS:.0f} ms"
     )
     header = (
-        f"{'explorer':22s} {'update':>7s} {'(CPU)':>7s} {'result':>7s} {'full draw':>10s} "
-        f"{'re-create':>10s}"
+        f"{'explorer':22s} {'update':>7s} {'(CPU)':>7s} {'result':>7s} {'msgs':>5s} "
+        f"{'full draw':>10s} {'re-create':>10s}"
     )
     print(header)
     print("-" * len(header))
     for name, f in explorers:
-        t_up, c_up = bench_update(f)
+        t_up, c_up, n_msg = bench_update(f)
         t_full, _ = bench_in_place(f)
         t_new = bench_recreate(f)
         verdict = "PASS" if c_up <= UPDATE_TARGET_MS else "MISS"
-        print(f"{name:22s} {t_up:7.1f} {c_up:7.1f} {verdict:>7s} {t_full:10.1f} {t_new:10.1f}")
+        print(
+            f"{name:22s} {t_up:7.1f} {c_up:7.1f} {verdict:>7s} {n_msg:5.0f} {t_full:10.1f} "
+            f"{t_new:10.1f}"
+        )
     print(
-        "update: the kernel's side of a slider change (compute, readouts, moving artists over the "
+        "update: the kernel's side of a slider move (compute, readouts, moving artists over the "
         "saved background, complete PNG); (CPU): its CPU time, judged against the target (on a "
-        "loaded machine the wall clock also counts waiting for a core); full draw: the same "
-        "change with a whole-figure draw (no blitting, no PNG); re-create: a naive interact"
+        "loaded machine the wall clock also counts waiting for a core); msgs: widget messages "
+        "per move (picture, readouts whose HTML changed, echoes; in a real kernel each costs "
+        "about 0.4-0.6 ms more); full draw: the same change with a whole-figure draw (no "
+        "blitting, no PNG); re-create: a naive interact"
     )
     print("browser (key press -> new canvas image, Chromium):", browser_figures())
 

@@ -324,7 +324,11 @@ def _exact_slider_class():
         """
 
         unit = 1.0
-        value = CFloat(0.0).tag(sync=True, to_json=counts, from_json=from_counts)
+        # echo_update=False: ipywidgets 8 answers every value the browser sends with an
+        # "echo_update" message carrying the same value back, before the explorer's callback
+        # runs. Its frontend only uses echoes to drop stale ones from other clients; a single
+        # browser needs none, and each message costs the kernel about 0.5 ms of a slider move.
+        value = CFloat(0.0).tag(sync=True, to_json=counts, from_json=from_counts, echo_update=False)
         min = CFloat(0.0).tag(sync=True, to_json=counts, from_json=from_counts)
         max = CFloat(100.0).tag(sync=True, to_json=counts, from_json=from_counts)
         step = CFloat(1.0).tag(sync=True, to_json=counts, from_json=from_counts)

@@ -287,6 +287,21 @@ def test_sliders_keep_the_exact_value_set_in_the_kernel_and_send_whole_steps():
     assert ex._value_labels[0].value.endswith(">61°</span>")
 
 
+def test_a_move_from_the_browser_is_not_echoed_back(monkeypatch):
+    """ipywidgets 8 would answer each value from the browser with an echo_update message (a
+    message per move that a single browser does not use); the readouts still go out."""
+    ex = W.axis_angle_explorer()
+    sent = []
+    monkeypatch.setattr(
+        ipywidgets.Widget, "_send", lambda self, msg, buffers=None: sent.append((self, msg))
+    )
+    ex.sliders[2].set_state({"value": 45})
+    assert ex.sliders[2].value == 45.0
+    assert [m["method"] for w, m in sent if w is ex.sliders[2]] == []
+    assert {ex._image, ex._matrix_html, ex._value_labels[2]} <= {w for w, m in sent}
+    assert all(m["method"] == "update" for w, m in sent)
+
+
 def test_axis_angle_explorer_starts_exactly_at_example_2():
     ex = W.axis_angle_explorer()
     assert ex.sliders[0].value == pytest.approx(math.degrees(math.acos(2 / math.sqrt(6))))
