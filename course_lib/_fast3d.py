@@ -12,6 +12,7 @@ own code for anything unusual (non-linear axes, masked points, clipping to the v
 
 import numpy as np
 from matplotlib.artist import allow_rasterization
+from matplotlib.colors import to_rgba
 from matplotlib.lines import Line2D
 from matplotlib.path import Path
 from matplotlib.transforms import Affine2DBase
@@ -44,6 +45,29 @@ def anchor_pixels(text):
     )
     x, y = transform.transform((float(proj[0][0]), float(proj[1][0])))
     return float(x), float(y)
+
+
+def label_key(text, dpi):
+    """Everything a label's cached image depends on (string, colour, font, alignment, ...).
+    The colour is converted to RGBA once per colour object and alpha, not on every draw."""
+    color, alpha = text.get_color(), text.get_alpha()
+    memo = getattr(text, "_course_rgba", None)
+    if memo is None or memo[0] is not color or memo[1] != alpha:
+        memo = (color, alpha, tuple(to_rgba(color, alpha)))
+        text._course_rgba = memo
+    return (
+        text.get_text(),
+        memo[2],
+        hash(text.get_fontproperties()),
+        text.get_horizontalalignment(),
+        text.get_verticalalignment(),
+        text._multialignment,
+        text.get_linespacing(),
+        text.get_antialiased(),
+        text.get_usetex(),
+        text.get_parse_math(),
+        dpi,
+    )
 
 
 def _projection_rows(ax):

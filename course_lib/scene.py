@@ -28,7 +28,6 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
 from matplotlib.cbook import _setattr_cm
-from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d import art3d
 
@@ -280,7 +279,7 @@ class _PixelText3D(art3d.Text3D):
             self.stale = False
             return
         if (
-            self._dir_vec.any()
+            any(self._dir_vec.tolist())
             or self._bbox_patch is not None
             or not isinstance(renderer, RendererAgg)  # PDF, SVG: keep the text as text
         ):
@@ -301,19 +300,7 @@ class _PixelText3D(art3d.Text3D):
     def _look(self, renderer):
         """(RGBA image, offset of its lower left corner from the anchor) of the current look."""
         dpi = float(renderer.dpi)
-        key = (
-            self.get_text(),
-            tuple(to_rgba(self.get_color(), self.get_alpha())),
-            hash(self.get_fontproperties()),
-            self.get_horizontalalignment(),
-            self.get_verticalalignment(),
-            self._multialignment,
-            self.get_linespacing(),
-            self.get_antialiased(),
-            self.get_usetex(),
-            self.get_parse_math(),
-            dpi,
-        )
+        key = _fast3d.label_key(self, dpi)
         cache = _PixelText3D._cache
         hit = cache.get(key)
         if hit is None:
@@ -419,8 +406,12 @@ class _Strokes:
             if fade is None:
                 c[:, 3] *= _HIDDEN_ALPHA
             artist.set_polylines(points, bounds)
-            artist.set_color(c)
-            artist.set_linewidth(w[first] * (0.7 if fade is None else 1.0))
+            lw = w[first] * (0.7 if fade is None else 1.0)
+            style = (c.tobytes(), lw.tobytes())
+            if style != getattr(artist, "_course_style", None):  # often the same runs' colours
+                artist._course_style = style
+                artist.set_color(c)
+                artist.set_linewidth(lw)
         return hidden
 
     @property
@@ -452,15 +443,13 @@ def _runs(pieces, colours, widths):
 
 
 def _frame_arrows(frame, R, view):
-    """(pieces, colours, widths, label anchors) of a FrameArtist's three arrows at ``R``, kept
-    on the artist while the frame, the camera and the style stay the same: a fixed frame such
-    as {A} computes them once."""
+    """(pieces, colours, widths, label anchors) of a FrameArtist's arrows at ``R``, kept while
+    the frame, camera and style stay the same: a fixed frame ({A}) computes them once."""
     key = (R.tobytes(), view, frame.length, frame.linewidth, frame.colours.tobytes())
     hit = getattr(frame, "_arrows", None)
     if hit is None or hit[0] != key:
         pieces, owner = _arrow_pieces(np.zeros(3), R.T, [frame.length] * 3, view)
-        widths = np.full(len(pieces), frame.linewidth)
-        tips = R.T * (frame.length + 0.13)
+        widths, tips = np.full(len(pieces), frame.linewidth), R.T * (frame.length + 0.13)
         hit = (key, (pieces, frame.colours[owner], widths, tips))
         frame._arrows = hit
     return hit[1]
