@@ -19,6 +19,8 @@ from matplotlib.transforms import Affine2DBase
 from mpl_toolkits.mplot3d import art3d
 from mpl_toolkits.mplot3d import proj3d as _proj3d
 
+from ._validate import check_rotation_matrix
+
 
 def anchor_pixels(text):
     """The anchor's position on the canvas (pixels): projected by the axes' matrix ``M``,
@@ -68,6 +70,21 @@ def label_key(text, dpi):
         text.get_parse_math(),
         dpi,
     )
+
+
+def checked_rotation(R):
+    """``check_rotation_matrix(R)``, skipped for a repeat of the last matrix it accepted: one
+    slider move checks the same matrix in the scene, the die and {B} (about 40 us each)."""
+    if type(R) is np.ndarray and R.dtype == np.float64 and R.shape == (3, 3):
+        if R.tobytes() == _CHECKED.get("last"):
+            return R  # what check_rotation_matrix returns for a valid float64 (3, 3) array
+        R = check_rotation_matrix(R)
+        _CHECKED["last"] = R.tobytes()
+        return R
+    return check_rotation_matrix(R)
+
+
+_CHECKED = {}
 
 
 def _projection_rows(ax):

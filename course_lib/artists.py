@@ -28,7 +28,7 @@ from mpl_toolkits.mplot3d import art3d
 
 from . import _fast3d
 from . import dice as _dice
-from ._validate import check_rotation_matrix
+from ._fast3d import checked_rotation
 from .formatting import format_matrix
 from .scene import (
     _HIDDEN_ALPHA,
@@ -114,7 +114,7 @@ class DiceArtist:
 
     def update(self, R):
         """Move the die to orientation ``R`` (no new artists)."""
-        R = check_rotation_matrix(R)
+        R = checked_rotation(R)
         self.R = R
         self.polygons = (_dice.VERTICES @ R.T)[_dice.FACES]
         self.faces.set_verts(list(self.polygons))
@@ -216,7 +216,7 @@ class FrameArtist:
         ``dice_R`` is the die's orientation for the occlusion test (default: the die's current
         orientation if a die was given).
         """
-        R = check_rotation_matrix(R)
+        R = checked_rotation(R)
         self.R = R
         dice_R = _dice_orientation(dice_R, self.dice)
         view = _view_of(self.ax)
@@ -481,7 +481,7 @@ class DiceScene:
 
     def update(self, R):
         """Turn the die and {B} to ``R`` in place."""
-        R = check_rotation_matrix(R)
+        R = checked_rotation(R)
         self.R = R
         self.dice.update(R)
         if self.fixed is not None:

@@ -89,11 +89,8 @@ def new_figure(figsize=(4.8, 4.8), dpi=100, pyplot=True):
 
 
 class _QuietAggCanvas(FigureCanvasAgg):
-    """An Agg canvas whose ``draw_idle`` does nothing.
-
-    Agg's inherited ``draw_idle`` draws at once; for figures drawn on purpose (an explorer's
-    PNG, an animation's frames) that would be a second, wasted draw per change.
-    """
+    """An Agg canvas whose ``draw_idle`` does nothing: Agg's own draws at once, which for figures
+    drawn on purpose (an explorer's PNG, an animation's frames) is a second, wasted draw."""
 
     def draw_idle(self, *args, **kwargs):
         pass
@@ -465,11 +462,17 @@ def _arrow_pieces(origin, directions, lengths, view, head=0.12, pieces=_PIECES):
     L = np.asarray(lengths, float).reshape(-1)
     n = len(u)
     d = _dice.camera_direction(view)
-    s = np.linspace(0.0, 1.0, pieces + 1)
+    s, owner = _piece_layout(n, pieces)
     # shafts: (n, pieces + 1, 3) points, stopping short of the tip so the head stays sharp
     pts = origin + (s[None, :, None] * (L - 0.5 * head)[:, None, None]) * u[:, None, :]
-    shafts = np.stack([pts[:, :-1], pts[:, 1:]], axis=2).reshape(-1, 2, 3)
-    w = np.cross(u, d)
+    out = np.empty((n * (pieces + 2), 2, 3))
+    shafts = out[: n * pieces].reshape(n, pieces, 2, 3)
+    shafts[:, :, 0] = pts[:, :-1]
+    shafts[:, :, 1] = pts[:, 1:]
+    w = np.empty_like(u)  # np.cross(u, d), the same products
+    w[:, 0] = u[:, 1] * d[2] - u[:, 2] * d[1]
+    w[:, 1] = u[:, 2] * d[0] - u[:, 0] * d[2]
+    w[:, 2] = u[:, 0] * d[1] - u[:, 1] * d[0]
     nw = np.linalg.norm(w, axis=1)
     facing = nw < 1e-6  # pointing at the camera: any perpendicular will do
     if facing.any():
@@ -479,9 +482,17 @@ def _arrow_pieces(origin, directions, lengths, view, head=0.12, pieces=_PIECES):
     w = w / nw[:, None]
     tip = origin + L[:, None] * u
     base = tip - head * u
-    barbs = np.stack(
-        [np.stack([tip, base + 0.45 * head * w], 1), np.stack([tip, base - 0.45 * head * w], 1)],
-        axis=1,
-    ).reshape(-1, 2, 3)
-    owner = np.concatenate([np.repeat(np.arange(n), pieces), np.repeat(np.arange(n), 2)])
-    return np.concatenate([shafts, barbs]), owner
+    barbs = out[n * pieces :].reshape(n, 2, 2, 3)
+    barbs[:, :, 0] = tip[:, None]
+    barbs[:, 0, 1] = base + 0.45 * head * w
+    barbs[:, 1, 1] = base - 0.45 * head * w
+    return out, owner
+
+
+def _piece_layout(n, pieces, cache={}):  # noqa: B006 (a cache)
+    """The fractions along a shaft and the arrow index of each piece (read-only, cached)."""
+    if (n, pieces) not in cache:
+        owner = np.concatenate([np.repeat(np.arange(n), pieces), np.repeat(np.arange(n), 2)])
+        cache[(n, pieces)] = (np.linspace(0.0, 1.0, pieces + 1), owner)
+        owner.setflags(write=False)
+    return cache[(n, pieces)]
