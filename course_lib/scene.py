@@ -424,19 +424,21 @@ def _runs(pieces, colours, widths):
     n = len(pieces)
     if n == 0:
         return np.zeros((0, 3)), [], np.zeros(0, dtype=int)
-    joins = (
-        (pieces[1:, 0] == pieces[:-1, 1]).all(axis=1)
-        & (colours[1:] == colours[:-1]).all(axis=1)
-        & (widths[1:] == widths[:-1])
-    )
-    first = np.flatnonzero(np.concatenate([[True], ~joins]))
+    starts, stops = pieces[:, 0], pieces[:, 1]
+    joins = (starts[1:] == stops[:-1]).all(axis=1)
+    joins &= (colours[1:] == colours[:-1]).all(axis=1)
+    joins &= widths[1:] == widths[:-1]
+    first = np.flatnonzero(np.concatenate(([True], ~joins)))
     ends = np.append(first[1:], n)
-    # polyline k: the start points of its pieces, then the end point of its last piece
-    index = np.insert(np.arange(n), ends, n + ends - 1)
-    points = np.concatenate([pieces[:, 0], pieces[:, 1]])[index]
     k = np.arange(len(first))
-    bounds = list(zip((first + k).tolist(), (ends + k + 1).tolist(), strict=True))
-    return points, bounds, first
+    # polyline k: the start points of its pieces, then (at ends + k) its last piece's end point
+    last = ends + k
+    points = np.empty((n + len(first), 3))
+    keep = np.ones(len(points), dtype=bool)
+    keep[last] = False
+    points[keep] = starts
+    points[last] = stops[ends - 1]
+    return points, list(zip((first + k).tolist(), (last + 1).tolist(), strict=True)), first
 
 
 def _frame_arrows(frame, R, view):
