@@ -21,6 +21,10 @@ from mpl_toolkits.mplot3d import proj3d as _proj3d
 
 from ._validate import check_rotation_matrix
 
+#: False sends every projection here through matplotlib's own code (for the tests that compare
+#: the pictures drawn both ways).
+ENABLED = True
+
 
 def anchor_pixels(text):
     """The anchor's position on the canvas (pixels): projected by the axes' matrix ``M``,
@@ -91,6 +95,8 @@ def _projection_rows(ax):
     """The 3-D axes' projection matrix ``ax.M`` as nested Python floats, or None when an axis
     scale is not linear (then matplotlib's projection applies the scale first). Cached for the
     matrix object: matplotlib makes a new one whenever the camera, limits or size change."""
+    if not ENABLED:
+        return None
     M = getattr(ax, "M", None)
     cache = getattr(ax, "_course_rows", None)
     if cache is not None and cache[0] is M:

@@ -369,6 +369,40 @@ def test_blitted_picture_equals_a_complete_render(factory):
     assert (np.abs(sent - full).max(axis=2) > 40).sum() <= 10
 
 
+@pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)
+def test_the_fast_projection_draws_what_matplotlib_draws(factory, monkeypatch):
+    """course_lib._fast3d projects the labels, line pieces and markers with cached matrices;
+    the picture must be the one matplotlib's own projection gives, pixel for pixel."""
+    from course_lib import _fast3d
+
+    ex = factory(render="image")
+    for n in range(5):
+        s = ex.sliders[n % len(ex.sliders)]
+        s.value = s.min + (s.max - s.min) * (2 + (n * 7) % 11) / 13
+    assert ex._background is not None  # blitted, through the fast projection
+    fast = np.asarray(ex.figure.canvas.buffer_rgba()).copy()
+    monkeypatch.setattr(_fast3d, "ENABLED", False)
+    ex._background = None
+    ex.update()  # the same state, drawn completely by matplotlib's own code
+    slow = np.asarray(ex.figure.canvas.buffer_rgba())
+    assert fast.shape == slow.shape
+    assert int((fast != slow).any(axis=2).sum()) == 0
+
+
+def test_a_static_picture_is_the_same_with_the_fast_projection(monkeypatch):
+    from course_lib import _fast3d, rot_x, rot_z
+
+    R = rot_x(0.7) @ rot_z(1.2)
+    pictures = []
+    for enabled in (True, False):
+        monkeypatch.setattr(_fast3d, "ENABLED", enabled)
+        ax = course_lib.plotting.plot_frames({"B": R, "C": R @ rot_z(0.5)}, dice=R)
+        ax.figure.canvas.draw()
+        pictures.append(np.asarray(ax.figure.canvas.buffer_rgba()).copy())
+        plt.close(ax.figure)
+    assert np.array_equal(pictures[0], pictures[1])
+
+
 def test_artists_added_after_construction_are_drawn_in_their_order():
     ex = W.axis_angle_explorer(render="image")
     ex.sliders[2].value = 30
