@@ -29,7 +29,9 @@ How the picture reaches the screen
   before it sends the next value. There is no other round trip: a slider change is one message
   to the kernel, and the kernel answers with the picture (ipympl 0.10's browser side sends
   nothing back for a picture); the new picture is sent before the new readouts
-  (:meth:`_Explorer.update`), because the browser handles the messages in order.
+  (:meth:`_Explorer.update`), because the browser handles the messages in order. Each message
+  costs the kernel about half a millisecond, so a move sends only the picture and the readouts
+  whose HTML changed, and the sliders do not echo the browser's value back (ipywidgets 8 would).
 
   Every picture sent to the browser is a **complete** image (:func:`_setup_ipympl_canvas`).
   ipympl 0.10 normally sends the difference to the previous picture, but its browser side
