@@ -1,13 +1,20 @@
-"""Faster projection for the moving artists of the 3-D pictures (drawing layer, private).
+"""Shortcuts for the moving artists of the 3-D pictures (drawing layer, private).
 
-An explorer redraws its moving artists on every slider change. matplotlib's 3-D artists project
+An explorer redraws its moving artists on every slider move. matplotlib's 3-D artists project
 their points with numpy calls on small arrays (scale checks, masked arrays, padding with ones)
-on every draw, which cost more than the drawing itself for a label or a few line pieces. The
-helpers here give the same numbers with fewer calls: the projection matrix and the data
-transform are cached per draw as Python floats for single points (:func:`anchor_pixels`), and
-:class:`Lines3D` keeps its points padded for one matrix product, and :class:`Line3D` (markers)
-skips the masked arrays. They fall back to matplotlib's
-own code for anything unusual (non-linear axes, masked points, clipping to the view limits).
+on every draw, which for a label or a few line pieces cost more than the drawing itself. The
+shortcuts here give the same numbers with fewer calls:
+
+* :func:`anchor_pixels` projects a label's anchor in Python floats, with the projection matrix
+  and the data transform cached per draw;
+* :class:`Lines3D` keeps its points padded for one matrix product per draw;
+* :class:`Line3D` (the markers of points) skips the masked arrays;
+* :func:`label_key` converts a label's colour once, :func:`checked_rotation` validates a
+  matrix once per move.
+
+Anything unusual (non-linear axes, masked points, clipping to the view limits, perspective)
+takes matplotlib's own code, and so does everything when :data:`ENABLED` is False: the tests
+draw the explorers both ways and compare the pictures pixel for pixel.
 """
 
 import numpy as np
