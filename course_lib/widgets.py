@@ -1090,8 +1090,8 @@ class AxisAngleExplorer(_Explorer):
         k = cartesian_from_spherical([1.0, polar, azim], degrees=True)
         phi = math.radians(phi_deg)
         R = matrix_from_axis_angle(k, phi_deg, degrees=True)
-        q_rot = rotate_vector(Q_POINT, k, phi_deg, degrees=True)
         arc = rotate_vector(Q_POINT, k, np.linspace(0.0, phi_deg, 41), degrees=True)
+        q_rot = arc[-1].copy()  # Q' = rotate_vector(Q, k, phi): the arc's last point, phi itself
         ev = np.linalg.eigvals(R)
         # order: the real eigenvalue 1 first, then e^{+i phi}, e^{-i phi}
         i1 = int(np.argmin(np.abs(ev - 1.0)))
