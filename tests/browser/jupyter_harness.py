@@ -1032,7 +1032,10 @@ _EXPLORER_STATE_JS = r"""
 
 # Watches one slider move: the keydown's time stamp, then on every animation frame whether the
 # readout's text (the matrix, unless told otherwise) and the figure's pixels differ from what
-# they were before the key.
+# they were before the key. The pixels are read only on frames after something was drawn onto
+# the canvas (its context's drawImage/putImageData, wrapped for this watch only), and on every
+# 10th frame in case it was changed another way: reading and comparing the whole canvas on every
+# frame cost the page itself 2-5 ms per frame, which delayed the very picture being timed.
 _WATCH_JS = r"""
 (root, readoutSelector) => {
   const scope = root.querySelector('.jupyter-matplotlib-canvas-div canvas') ? root
@@ -1046,24 +1049,39 @@ _WATCH_JS = r"""
       ctx.getImageData(0, 0, canvas.width, canvas.height).data.buffer);
   const base = pixels().slice();
   const baseText = readout.textContent;
-  const w = {t0: null, tImage: null, tText: null, done: false, frames: 0};
+  const w = {t0: null, tImage: null, tText: null, done: false, frames: 0, reads: 0};
+  const old = window.__courseWatch;
+  if (old && old.restore) old.restore();
   window.__courseWatch = w;
+  let drawn = false;
+  const wrapped = [];
+  for (const name of ['drawImage', 'putImageData']) {
+    const own = Object.prototype.hasOwnProperty.call(ctx, name);
+    const original = ctx[name];
+    ctx[name] = function (...args) { drawn = true; return original.apply(this, args); };
+    wrapped.push(() => { if (own) ctx[name] = original; else delete ctx[name]; });
+  }
+  w.restore = () => { while (wrapped.length) wrapped.pop()(); };
   const start = (e) => { if (w.t0 === null) w.t0 = e.timeStamp; };
   document.addEventListener('keydown', start, {capture: true, once: true});
   const differs = () => {
+    w.reads++;
     const now = pixels();
     if (now.length !== base.length) return true;
     for (let i = 0; i < now.length; i++) if (now[i] !== base[i]) return true;
     return false;
   };
   const tick = () => {
-    if (w.done) return;
+    if (w.done) { w.restore(); return; }
     if (w.t0 !== null) {
       w.frames++;
       const t = performance.now();
       if (w.tText === null && readout.textContent !== baseText) w.tText = t;
-      if (w.tImage === null && differs()) w.tImage = t;
-      if (w.tText !== null && w.tImage !== null) { w.done = true; return; }
+      if (w.tImage === null && (drawn || w.frames % 10 === 0)) {
+        drawn = false;
+        if (differs()) w.tImage = t;
+      }
+      if (w.tText !== null && w.tImage !== null) { w.done = true; w.restore(); return; }
     }
     requestAnimationFrame(tick);
   };
@@ -1229,7 +1247,10 @@ def move_slider(
         trouble = kernel_trouble(page)
         if trouble:
             raise KernelDied(f"after {key} on slider {index}: {trouble}") from exc
-        watch = page.evaluate("() => { const w = window.__courseWatch; w.done = true; return w; }")
+        watch = page.evaluate(
+            "() => { const w = window.__courseWatch; w.done = true; w.restore(); "
+            "return {t0: w.t0, tImage: w.tImage, tText: w.tText}; }"
+        )
         if watch["t0"] is None:
             what = "the key press never reached the page"
         else:
@@ -1243,7 +1264,10 @@ def move_slider(
             f"after {key} on slider {index} (value {before['angles'][index]}), {what} "
             f"within {timeout:.0f} s"
         ) from exc
-    watch = page.evaluate("() => window.__courseWatch")
+    watch = page.evaluate(
+        "() => { const w = window.__courseWatch; return {t0: w.t0, tImage: w.tImage, "
+        "tText: w.tText}; }"
+    )
     after = explorer_state(root, sliders)
     return {
         "image_ms": watch["tImage"] - watch["t0"],
