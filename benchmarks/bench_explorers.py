@@ -13,6 +13,11 @@ explorer it prints the median over N slider changes of
 * **re-create** - what a naive ``interact`` does instead: build the explorer again (its figure,
   artists and widgets) and draw it (for comparison).
 
+``--kernel`` also measures the same moves inside a real ipykernel with ipympl (the kernel gets
+comm messages as the browser would send them; no browser): the CPU time of the kernel's
+handling of a move (its main thread, and the whole process, which includes the threads that
+send the messages) and the comm messages it publishes per move.
+
 It prints PASS/MISS against the target and asserts nothing: the machine is shared, so a loaded
 moment shows up as a MISS that a quiet re-run clears. Figures and artists are counted in the
 tests (tests/test_widgets.py), not here.
@@ -149,6 +154,83 @@ def browser_figures():
         return "(none yet: run `make test-browser`; its summary prints them)"
 
 
+_KERNEL_SETUP = """
+import time
+from course_lib import widgets as _W
+_ex = _W.{name}()
+_canvas = _ex.figure.canvas
+_canvas._handle_message(_canvas, {{"type": "initialized"}}, [])  # as the browser side does
+_cpu, _thread, _sent = [], [], []
+for _s in _ex.sliders:
+    def _timed(sync, _orig=_s.set_state):
+        c, t = time.process_time(), time.thread_time()
+        _orig(sync)
+        _cpu.append(time.process_time() - c)
+        _thread.append(time.thread_time() - t)
+    _s.set_state = _timed
+_comm = type(_ex.sliders[0].comm)
+if not hasattr(_comm, "_course_publish"):
+    _comm._course_publish = _comm.publish_msg
+    def _counting(self, *a, **k):
+        _sent.append(1)
+        return _comm._course_publish(self, *a, **k)
+    _comm.publish_msg = _counting
+print(" ".join(s.comm.comm_id for s in _ex.sliders))
+"""
+
+
+def bench_in_kernel(names, warm=60, moves=45):
+    """Per explorer: median CPU ms of a move in a real kernel (main thread, whole process) and
+    the comm messages published per move. The moves are comm messages like the browser's."""
+    from jupyter_client.manager import start_new_kernel
+
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+    env = dict(os.environ, PYTHONPATH=os.path.abspath(root))
+    env.pop("MPLBACKEND", None)  # the kernel uses ipympl (%matplotlib widget)
+    km, kc = start_new_kernel(kernel_name="python3", env=env)
+
+    def wait_idle(msg_id):
+        out = []
+        while True:
+            m = kc.get_iopub_msg(timeout=120)
+            if m["parent_header"].get("msg_id") != msg_id:
+                continue
+            if m["msg_type"] in ("stream", "error"):
+                out.append(m["content"].get("text") or "\n".join(m["content"]["traceback"]))
+            if m["msg_type"] == "status" and m["content"]["execution_state"] == "idle":
+                return "".join(out)
+
+    def run(code):
+        return wait_idle(kc.execute(code))
+
+    def move(comm_id, steps):
+        data = {"method": "update", "state": {"value": steps}, "buffer_paths": []}
+        msg = kc.session.msg("comm_msg", {"comm_id": comm_id, "data": data})
+        kc.shell_channel.send(msg)
+        wait_idle(msg["header"]["msg_id"])
+
+    results = {}
+    try:
+        run("%matplotlib widget")
+        for name in names:
+            ids = run(_KERNEL_SETUP.format(name=name)).split()
+            for n in range(warm + moves):
+                if n == warm:
+                    run("_cpu.clear(); _thread.clear(); _sent.clear()")
+                move(ids[n % len(ids)], (n * 37) % 90 + 5)
+            out = run(
+                "import statistics as _st; print(1000 * _st.median(_thread), "
+                "1000 * _st.median(_cpu), len(_sent) / len(_cpu), _ex.error is None)"
+            )
+            thread, cpu, msgs, ok = out.split()
+            assert ok == "True", f"{name}: the explorer reported an error"
+            results[name] = (float(thread), float(cpu), float(msgs))
+    finally:
+        kc.stop_channels()
+        km.shutdown_kernel(now=True)
+    return results
+
+
 def main():
     explorers = [
         ("euler_explorer", euler_explorer),
@@ -185,10 +267,17 @@ def main():
         "update: the kernel's side of a slider move (compute, readouts, moving artists over the "
         "saved background, complete PNG); (CPU): its CPU time, judged against the target (on a "
         "loaded machine the wall clock also counts waiting for a core); msgs: widget messages "
-        "per move (picture, readouts whose HTML changed, echoes; in a real kernel each costs "
-        "about 0.4-0.6 ms more); full draw: the same change with a whole-figure draw (no "
-        "blitting, no PNG); re-create: a naive interact"
+        "per move (picture, readouts whose HTML changed, echoes; in a real kernel each also "
+        "costs JSON, signing and a zmq send: see --kernel); full draw: the same change with a "
+        "whole-figure draw (no blitting, no PNG); re-create: a naive interact"
     )
+    if "--kernel" in sys.argv[1:]:
+        print(
+            f"in a real kernel (ipympl, comm messages as from the browser; load average "
+            f"{os.getloadavg()[0]:.2f}): median CPU ms per move, messages per move"
+        )
+        for name, (thread, cpu, msgs) in bench_in_kernel([n for n, _ in explorers]).items():
+            print(f"  {name:22s} main thread {thread:5.1f}  process {cpu:5.1f}  msgs {msgs:4.1f}")
     print("browser (key press -> new canvas image, Chromium):", browser_figures())
 
 

@@ -30,8 +30,9 @@ How the picture reaches the screen
   to the kernel, and the kernel answers with the picture (ipympl 0.10's browser side sends
   nothing back for a picture); the new picture is sent before the new readouts
   (:meth:`_Explorer.update`), because the browser handles the messages in order. Each message
-  costs the kernel about half a millisecond, so a move sends only the picture and the readouts
-  whose HTML changed, and the sliders do not echo the browser's value back (ipywidgets 8 would).
+  costs the kernel up to half a millisecond (JSON, signing, zmq), so a move sends only the
+  picture and the readouts whose HTML changed, and the sliders do not echo the browser's value
+  back (ipywidgets 8 would).
 
   Every picture sent to the browser is a **complete** image (:func:`_setup_ipympl_canvas`).
   ipympl 0.10 normally sends the difference to the previous picture, but its browser side
@@ -329,7 +330,7 @@ def _exact_slider_class():
         # echo_update=False: ipywidgets 8 answers every value the browser sends with an
         # "echo_update" message carrying the same value back, before the explorer's callback
         # runs. Its frontend only uses echoes to drop stale ones from other clients; a single
-        # browser needs none, and each message costs the kernel about 0.5 ms of a slider move.
+        # browser needs none, and each message costs the kernel up to about 0.5 ms.
         value = CFloat(0.0).tag(sync=True, to_json=counts, from_json=from_counts, echo_update=False)
         min = CFloat(0.0).tag(sync=True, to_json=counts, from_json=from_counts)
         max = CFloat(100.0).tag(sync=True, to_json=counts, from_json=from_counts)
