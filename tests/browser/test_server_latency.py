@@ -68,6 +68,6 @@ def test_server_extension_is_loaded_and_its_effect_printed(jupyter_server, brows
     times = asyncio.run(_cells_to_idle(jupyter_server, 20))
     browser_report.append(
         "kernel websocket: an empty cell to its 'idle' status median "
-        f"{statistics.median(times):.1f} ms over {len(times)} cells (max {max(times):.1f}; about 48 ms with Nagle's delay, "
-        "measured before course_lib.server_extension)"
+        f"{statistics.median(times):.1f} ms over {len(times)} cells (max {max(times):.1f}; "
+        "about 48 ms with Nagle's delay, measured before course_lib.server_extension)"
     )
