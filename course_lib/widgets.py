@@ -329,8 +329,10 @@ def _exact_slider_class():
         unit = 1.0
         # echo_update=False: ipywidgets 8 answers every value the browser sends with an
         # "echo_update" message carrying the same value back, before the explorer's callback
-        # runs. Its frontend only uses echoes to drop stale ones from other clients; a single
-        # browser needs none, and each message costs the kernel up to about 0.5 ms.
+        # runs. Echoes keep a second browser window on the same kernel in step (its slider
+        # handle; the picture and readouts reach every window anyway) and let a window drop
+        # stale values; the window that moved the slider needs none, and each message costs
+        # the kernel up to about 0.5 ms. Values set in the kernel are sent as usual.
         value = CFloat(0.0).tag(sync=True, to_json=counts, from_json=from_counts, echo_update=False)
         min = CFloat(0.0).tag(sync=True, to_json=counts, from_json=from_counts)
         max = CFloat(100.0).tag(sync=True, to_json=counts, from_json=from_counts)
