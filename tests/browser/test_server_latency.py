@@ -10,6 +10,7 @@ the median time from sending a cell to its "idle" status (not asserted: the mach
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import json
 import statistics
 import time
@@ -65,7 +66,9 @@ def test_server_extension_is_loaded_and_its_effect_printed(jupyter_server, brows
         "jupyter/jupyter_server_config.d/course_lib.json in <env>/etc/jupyter/"
         f"jupyter_server_config.d?); server log:\n{jupyter_server.log_tail()}"
     )
-    times = asyncio.run(_cells_to_idle(jupyter_server, 20))
+    # In a thread of its own: Playwright's sync API keeps an event loop running in this one.
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        times = pool.submit(asyncio.run, _cells_to_idle(jupyter_server, 20)).result(timeout=300)
     browser_report.append(
         "kernel websocket: an empty cell to its 'idle' status median "
         f"{statistics.median(times):.1f} ms over {len(times)} cells (max {max(times):.1f}; "
