@@ -76,18 +76,22 @@ def _kernel_values(page, path: str, model_id: str) -> list[float]:
     return [float(v) for v in kernel_exec(page, path, code).split()]
 
 
-def _kernel_update_ms(page, path: str, model_id: str) -> float:
-    """Median kernel time of ``update()`` (compute, readouts, picture) over 10 calls."""
+def _kernel_update_ms(page, path: str, model_id: str) -> tuple[float, float]:
+    """Median wall-clock and main-thread CPU time of ``update()`` (compute, readouts, picture)
+    over 20 calls in the live kernel, after 5 warm-up calls. The wall clock also counts the
+    kernel's IOPub thread sending the messages and waiting for a core."""
     code = (
         "import time as _t, statistics as _st\n"
         "from course_lib.widgets import _BY_MODEL_ID as _course_x\n"
         f"_e = _course_x[{model_id!r}]\n"
-        "_d = []\n"
-        "for _i in range(10):\n"
-        "    _t0 = _t.perf_counter(); _e.update(); _d.append(_t.perf_counter() - _t0)\n"
-        "print(1000 * _st.median(_d))"
+        "_d, _c = [], []\n"
+        "for _i in range(25):\n"
+        "    _t0, _c0 = _t.perf_counter(), _t.thread_time(); _e.update()\n"
+        "    if _i >= 5: _d.append(_t.perf_counter() - _t0); _c.append(_t.thread_time() - _c0)\n"
+        "print(1000 * _st.median(_d), 1000 * _st.median(_c))"
     )
-    return float(kernel_exec(page, path, code).strip())
+    wall, cpu = (float(v) for v in kernel_exec(page, path, code).split())
+    return wall, cpu
 
 
 def wait_picture_matches_kernel(page, path: str, root, model_id: str, what: str) -> float:
@@ -203,7 +207,8 @@ def test_run_all_never_leaves_a_blank_torn_or_stale_explorer(
     kernel_ms.append(_kernel_update_ms(page, path, first["model_id"]))
     line = (
         f"{tag}: median {statistics.median(image_ms):.0f} ms over {len(image_ms)} key presses, "
-        f"kernel update {kernel_ms[0]:.1f} ms, load average {os.getloadavg()[0]:.1f}"
+        f"kernel update {kernel_ms[0][0]:.1f} ms wall, {kernel_ms[0][1]:.1f} ms CPU, load average "
+        f"{os.getloadavg()[0]:.1f}"
     )
     with open(ARTIFACTS_DIR / "latency.txt", "a") as f:  # printed by benchmarks/bench_explorers
         f.write(line + "\n")
@@ -213,7 +218,8 @@ def test_run_all_never_leaves_a_blank_torn_or_stale_explorer(
         f"each, checks included), every explorer equal to the kernel's render after "
         f"{max(waits):.1f} s at most; key press -> new canvas image median "
         f"{statistics.median(image_ms):.0f} ms (min {min(image_ms):.0f}, max {max(image_ms):.0f}; "
-        f"target 50 ms); kernel update {kernel_ms[0]:.1f} ms (target 10 ms); load average "
+        f"target 50 ms); kernel update {kernel_ms[0][0]:.1f} ms wall, {kernel_ms[0][1]:.1f} ms "
+        f"main-thread CPU (target 10 ms); load average "
         f"{os.getloadavg()[0]:.1f}; screenshot {shot.name}"
     )
 
