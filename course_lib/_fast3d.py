@@ -145,13 +145,9 @@ class Lines3D(art3d.Line3DCollection):
         if segments is None or any(np.ma.isMA(seg) for seg in segments):
             return
         lines = [np.asarray(seg, float).reshape(-1, 3) for seg in segments]
-        if not lines:
-            return
-        points = np.concatenate(lines)
-        padded = np.ones((4, len(points)))
-        padded[:3] = points.T
-        ends = np.cumsum([len(line) for line in lines])
-        self._fast = (padded, list(zip(ends - [len(line) for line in lines], ends, strict=True)))
+        if lines:
+            ends = np.cumsum([len(line) for line in lines]).tolist()
+            self._keep(np.concatenate(lines), list(zip([0, *ends[:-1]], ends, strict=True)))
 
     def set_polylines(self, points, bounds):
         """Set the polylines as their points one after the other, (m, 3), and the (start, stop)
@@ -159,9 +155,13 @@ class Lines3D(art3d.Line3DCollection):
         art3d.Line3DCollection.set_segments(self, [points[a:b] for a, b in bounds])
         self._fast = None
         if bounds:
-            padded = np.ones((4, len(points)))
-            padded[:3] = points.T
-            self._fast = (padded, bounds)
+            self._keep(points, bounds)
+
+    def _keep(self, points, bounds):
+        """Keep the points padded with ones, (4, m), and the polylines' (start, stop) in them."""
+        padded = np.ones((4, len(points)))
+        padded[:3] = points.T
+        self._fast = (padded, bounds)
 
     def do_3d_projection(self):
         fast = getattr(self, "_fast", None)

@@ -187,22 +187,25 @@ def test_build_installs_the_course_requirements(r2d):
     assert local or any(re.search(r"pip install --no-cache-dir \.$", s) for s in steps)
 
 
-def test_build_installs_the_course_jupyterlab_setting(r2d):
-    """``pip install .`` (not editable) installs pyproject's data file into the image's
-    ``share/jupyter/lab/settings/overrides.d``: no widget message to a kernel subshell."""
+def _data_files(r2d, target: str) -> list[tuple[str, dict]]:
+    """The JSON files pyproject.toml installs into ``target`` (``pip install .``), loaded."""
     try:
         import tomllib
     except ImportError:  # Python 3.10
         tomllib = pytest.importorskip("tomli")
 
-    steps = run_steps(r2d["dockerfile"])
-    index_of(steps, r"pip install --no-cache-dir \.$")
     pyproject = tomllib.loads((r2d["copy"] / "pyproject.toml").read_text())
     files = pyproject["tool"]["setuptools"]["data-files"]
-    target = "share/jupyter/lab/settings/overrides.d"
     assert target in files, f"pyproject.toml installs nothing into {target}"
-    for name in files[target]:
-        setting = json.loads((r2d["copy"] / name).read_text())
+    return [(name, json.loads((r2d["copy"] / name).read_text())) for name in files[target]]
+
+
+def test_build_installs_the_course_jupyterlab_setting(r2d):
+    """``pip install .`` (not editable) installs pyproject's data file into the image's
+    ``share/jupyter/lab/settings/overrides.d``: no widget message to a kernel subshell."""
+    steps = run_steps(r2d["dockerfile"])
+    index_of(steps, r"pip install --no-cache-dir \.$")
+    for name, setting in _data_files(r2d, "share/jupyter/lab/settings/overrides.d"):
         kernels = setting["@jupyterlab/apputils-extension:kernels-settings"]
         assert kernels["commsOverSubshells"] == "disabled", name
 
@@ -210,17 +213,9 @@ def test_build_installs_the_course_jupyterlab_setting(r2d):
 def test_build_installs_the_course_server_extension(r2d):
     """``pip install .`` installs the config that enables course_lib.server_extension into the
     image's ``etc/jupyter/jupyter_server_config.d``."""
-    try:
-        import tomllib
-    except ImportError:  # Python 3.10
-        tomllib = pytest.importorskip("tomli")
-
-    pyproject = tomllib.loads((r2d["copy"] / "pyproject.toml").read_text())
-    files = pyproject["tool"]["setuptools"]["data-files"]
-    target = "etc/jupyter/jupyter_server_config.d"
-    assert target in files, f"pyproject.toml installs nothing into {target}"
-    for name in files[target]:
-        config = json.loads((r2d["copy"] / name).read_text())
+    steps = run_steps(r2d["dockerfile"])
+    index_of(steps, r"pip install --no-cache-dir \.$")
+    for name, config in _data_files(r2d, "etc/jupyter/jupyter_server_config.d"):
         assert config["ServerApp"]["jpserver_extensions"]["course_lib.server_extension"], name
 
 
