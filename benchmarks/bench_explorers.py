@@ -7,13 +7,15 @@ explorer it prints the median over N slider changes of
   before blitting (for comparison).
 * **update** - the kernel's side of a slider move as the browser sends it: the callback moves
   the artists, draws only them over the saved background (blitting) and encodes the complete
-  picture as PNG (what ipympl then sends). Target: <= 10 ms (CPU time). Also the median number
-  of widget messages a move sends (**msgs**): in a real kernel each one costs extra (JSON,
-  signing, zmq), which this headless run does not see.
+  picture as PNG (what the explorer's picture widget then sends, with the readouts). Target:
+  <= 10 ms (CPU time). Also the median number of widget messages a move sends (**msgs**): in
+  a real kernel each one costs extra (JSON, signing, zmq), which this headless run does not
+  see.
 * **re-create** - what a naive ``interact`` does instead: build the explorer again (its figure,
   artists and widgets) and draw it (for comparison).
 
-``--kernel`` also measures the same moves inside a real ipykernel with ipympl (the kernel gets
+``--kernel`` also measures the same moves inside a real ipykernel under ``%matplotlib widget``,
+explorers with their default picture (the course's canvas widget; the kernel gets
 comm messages as the browser would send them; no browser): the CPU time of the kernel's
 handling of a move (its main thread, and the whole process, which includes the threads that
 send the messages) and the comm messages it publishes per move.
@@ -107,11 +109,11 @@ def bench_update(factory):
     number of widget messages it sends. The move is made as the browser makes it
     (``set_state`` with the slider's whole steps, so ipywidgets' echo counts too); the callback
     recomputes, fills the readouts, draws the moving artists over the saved background
-    (blitting) and encodes the complete picture as PNG - the kernel's side of an update. With
-    ipympl the picture is one message too (a binary comm message instead of the Image
-    widget's). The lowest of ROUNDS medians is reported: the machine is shared, and a round
-    that other work slowed down says nothing about the explorer."""
-    ex = factory(render="image")
+    (blitting) and encodes the complete picture as PNG - the kernel's side of an update; the
+    picture and the readouts go out as one message. The lowest of ROUNDS medians is reported:
+    the machine is shared, and a round that other work slowed down says nothing about the
+    explorer."""
+    ex = factory(render="canvas")
     rounds = []
     sent, undo = _count_messages()
     try:
@@ -158,8 +160,6 @@ _KERNEL_SETUP = """
 import time
 from course_lib import widgets as _W
 _ex = _W.{name}()
-_canvas = _ex.figure.canvas
-_canvas._handle_message(_canvas, {{"type": "initialized"}}, [])  # as the browser side does
 _cpu, _thread, _sent = [], [], []
 for _s in _ex.sliders:
     def _timed(sync, _orig=_s.set_state):
@@ -273,8 +273,8 @@ def main():
     )
     if "--kernel" in sys.argv[1:]:
         print(
-            f"in a real kernel (ipympl, comm messages as from the browser; load average "
-            f"{os.getloadavg()[0]:.2f}): median CPU ms per move, messages per move"
+            f"in a real kernel (%matplotlib widget, comm messages as from the browser; load "
+            f"average {os.getloadavg()[0]:.2f}): median CPU ms per move, messages per move"
         )
         for name, (thread, cpu, msgs) in bench_in_kernel([n for n, _ in explorers]).items():
             print(f"  {name:22s} main thread {thread:5.1f}  process {cpu:5.1f}  msgs {msgs:4.1f}")

@@ -37,6 +37,7 @@ NEEDED = (
     ("matplotlib", "3.8", "pictures"),
     ("ipywidgets", "8.1", "sliders"),
     ("ipympl", "0.9.4", "live figures, %matplotlib widget"),
+    ("anywidget", "0.9", "the explorers' pictures"),
     ("course_lib", "0.1", "the course's library"),
 )
 
@@ -44,7 +45,7 @@ NEEDED = (
 FIX = "run `make lab` again, or `python -m pip install -r environment.txt`, then restart JupyterLab"
 
 #: The JupyterLab extensions the live pictures and sliders need in the browser.
-EXTENSIONS = ("@jupyter-widgets/jupyterlab-manager", "jupyter-matplotlib")
+EXTENSIONS = ("@jupyter-widgets/jupyterlab-manager", "jupyter-matplotlib", "anywidget")
 
 
 def version_tuple(text):
@@ -139,7 +140,8 @@ def check_environment(needed=NEEDED, backend=True, extensions=True, say=print):
     backend : bool
         Switch matplotlib to ``%matplotlib widget`` (inside IPython only) and check the result.
     extensions : bool
-        Look for the JupyterLab extensions of ipywidgets and ipympl next to this Python.
+        Look for the JupyterLab extensions of ipywidgets, ipympl and anywidget next to this
+        Python.
     say : callable
         Where the report lines go (default :func:`print`).
 

@@ -22,37 +22,37 @@ every draw.
 
 How the picture reaches the screen
 ----------------------------------
-* With ipympl (``%matplotlib widget``) the figure's canvas is itself a widget in the layout and
-  is redrawn with ``canvas.draw()`` at once (``draw_idle()`` would first ask the browser for the
-  redraw, a round trip of 30-50 ms): no flicker, and the picture can be turned with the mouse.
-  Slider events do not pile up, because the ipywidgets frontend waits for the kernel's reply
-  before it sends the next value. There is no other round trip: a slider change is one message
-  to the kernel, and the kernel answers with the picture (ipympl 0.10's browser side sends
-  nothing back for a picture); the new picture is sent before the new readouts
-  (:meth:`_Explorer.update`), because the browser handles the messages in order. Each message
-  costs the kernel up to half a millisecond (JSON, signing, zmq), so a move sends only the
-  picture and the readouts whose HTML changed, and the sliders do not echo the browser's value
-  back (ipywidgets 8 would).
+* By default (``render="canvas"``, wherever widgets are shown) the explorer renders its figure
+  with Agg in the kernel and sends each new picture, a complete PNG, **together with the
+  readouts' HTML in one message** to the course's own small picture widget
+  (:mod:`course_lib._picture`, run in the browser by anywidget). The browser draws the picture
+  and puts the readouts in place in the same task, so they change in the same frame. A picture
+  cannot be torn (each one is complete; one still being decoded is replaced by the newest), and
+  a slider move costs two messages: the picture with its readouts, and the slider's exact value
+  beside it. Slider events do not pile up, because the ipywidgets frontend waits for the
+  kernel's reply before it sends the next value, and the sliders do not echo the browser's value
+  back (ipywidgets 8 would). The picture is encoded as a PNG with fast compression (about 1 ms
+  with ISA-L, :func:`_png_fast`), rendered at the browser's device pixel ratio, and can be
+  turned with the mouse: a drag on it is handed to matplotlib as mouse events.
 
-  Every picture sent to the browser is a **complete** image (:func:`_setup_ipympl_canvas`).
-  ipympl 0.10 normally sends the difference to the previous picture, but its browser side
-  keeps one ``Image`` object: a picture that has not finished loading when the next one
-  arrives is dropped, and the image mode (full or difference) is read when a picture has
-  loaded, not when it arrived. A burst of pictures (a cell that sets several sliders, the
-  browser's resize and refresh requests after Run All) could therefore lose the full picture
-  and paint the differences onto an empty canvas: a torn picture with ghosts of old labels
-  that every later difference kept. A complete picture cannot be torn, and a lost one is
-  replaced by the next. It is encoded as a PNG with fast compression (about 1 ms with ISA-L,
-  :func:`_png_fast`).
-
-  The canvas also starts with its size and a first picture as a data URL, as ipympl does for a
-  figure displayed on its own (an explorer shows the canvas inside a box, which bypasses that):
-  without them the browser showed a 0x0 canvas until the kernel had run every queued cell. And
-  ipympl 0.10 stores a picture drawn before its browser side has started as bare base64
-  without the ``data:image/png;base64,`` prefix, which the browser then requested as a URL
-  (``/lab/tree/iVBORw0KGgo...``); the explorer stores it with the prefix.
-* Otherwise (inline backend, a static render, a kernel without the widget frontend) the same
-  persistent figure is rendered to PNG into an ``ipywidgets.Image`` on every change.
+  This replaced ipympl's canvas for the explorers: its browser side copies every picture to a
+  second canvas and encodes it as a data URL, and each readout was a message of its own. In the
+  browser tests on this project's 2-core machine a key press took 65-110 ms to reach the screen
+  in notebooks 01 and 10 with ipympl's canvas, 38-76 ms with this widget.
+* ``render="ipympl"`` (with ``%matplotlib widget``) puts ipympl's canvas in the layout instead,
+  redrawn with ``canvas.draw()`` at once (``draw_idle()`` would first ask the browser for the
+  redraw, a round trip of 30-50 ms). Every picture sent is a **complete** image
+  (:func:`_setup_ipympl_canvas`): ipympl 0.10 normally sends the difference to the previous
+  picture, but its browser side keeps one ``Image`` object, so a burst of pictures could lose
+  the full picture and paint differences onto an empty canvas (torn pictures with ghosts of old
+  labels). The canvas also starts with its size and a first picture as a data URL, with the
+  ``data:image/png;base64,`` prefix that ipympl 0.10 leaves out before its browser side has
+  started (the browser then requested the bare base64 as a URL).
+* ``render="image"`` (the default when anywidget is not installed in the kernel) renders the
+  same persistent figure to PNG into an ``ipywidgets.Image`` on every change. Which picture
+  the browser can show depends on the JupyterLab extensions of the *server*
+  (``course_lib.setup_check`` looks for them): ``canvas`` needs anywidget's, ``ipympl``
+  ipympl's, ``image`` only the widget manager.
 * Under the grader (``course_lib._cells.grading()``) no widget is created at all: the explorer
   shows one static picture, and ``.sliders`` are plain objects whose ``.value`` still updates
   ``.matrix`` when set.
@@ -66,15 +66,18 @@ keeps the exact value, and the explorer shows it in its own readout next to the 
 slider has the same description width and track length (:data:`SLIDER_TRACK_PX`).
 
 Layout: the readouts are a column of fixed width (:data:`READOUT_PX`) beside the picture
-where the notebook is wide enough, below it otherwise; the gimbal-lock mark and note keep their
-space when hidden, so the layout does not move when they toggle.
+where the notebook is wide enough, below it otherwise (the picture widget lays them out itself);
+the gimbal-lock mark and note keep their space when hidden, so the layout does not move when
+they toggle.
 
 An error inside a slider callback is shown, with its traceback, in the explorer's error area
 (HTML with the CSS class ``course-error``) instead of vanishing into the kernel log.
 
-DOM hooks (CSS classes, for browser tests): the root box has ``course-explorer`` and
+DOM hooks (CSS classes, for browser tests): the picture is the canvas
+``.course-picture-canvas`` (``.jupyter-matplotlib-canvas-div canvas`` with ipympl); the root
+box has ``course-explorer`` and
 ``course-<kind>-explorer`` (kind = euler, axis-angle, quaternion); the angle sliders have
-``course-slider`` and ``course-slider-<i>``; the matrix readout is an HTML widget with class
+``course-slider`` and ``course-slider-<i>``; the matrix readout is the element with class
 ``course-matrix`` holding a table whose nine ``<td>`` carry ``data-row`` and ``data-col``; the
 Euler explorer's gimbal-lock mark has class ``course-gimbal-lock``; slider i's exact value is in
 ``.course-slider-value-<i> [data-value]`` (with ``data-min``, ``data-max``, ``data-step``).
@@ -290,6 +293,24 @@ def _start_picture(canvas):
     canvas._size = (w, h)
 
 
+def _picture_class():
+    """The canvas picture widget class (:mod:`course_lib._picture`), None without anywidget."""
+    try:
+        from ._picture import picture_class
+
+        return picture_class()
+    except ImportError:
+        return None
+
+
+def _default_render():
+    """The explorers' picture: the course's canvas (needs anywidget), else ipympl's canvas
+    under ``%matplotlib widget``, else a PNG in an ``ipywidgets.Image``."""
+    if _picture_class() is not None:
+        return "canvas"
+    return "ipympl" if ipympl_active() else "image"
+
+
 # --------------------------------------------------------------------------------------------
 # sliders that keep the kernel's exact value
 
@@ -417,6 +438,20 @@ class PlainControl:
         return f"PlainControl(description={self.description!r}, value={self._value!r})"
 
 
+class _Readout:
+    """A readout of the canvas picture widget: its CSS classes and HTML (not a widget itself:
+    the picture widget shows every readout, and sends them with the picture)."""
+
+    __slots__ = ("classes", "value")
+
+    def __init__(self, classes, value=""):
+        self.classes = classes
+        self.value = value
+
+    def __repr__(self):
+        return f"_Readout({self.classes!r}, {self.value[:40]!r})"
+
+
 #: The explorers with a widget, by the model id of their root box (for the browser tests).
 _BY_MODEL_ID = weakref.WeakValueDictionary()
 
@@ -442,17 +477,22 @@ class _Explorer:
     def __init__(self, render=None):
         self.static = _cells.grading()
         if render is None:
-            render = "ipympl" if (not self.static and ipympl_active()) else "image"
-        if render not in ("ipympl", "image", "none"):
-            raise ValueError(f"render must be None, 'ipympl', 'image' or 'none', got {render!r}")
+            render = _default_render() if not self.static else "none"
+        if render not in ("canvas", "ipympl", "image", "none"):
+            raise ValueError(
+                f"render must be None, 'canvas', 'ipympl', 'image' or 'none', got {render!r}"
+            )
+        if render == "canvas" and _picture_class() is None:
+            raise ValueError("render='canvas' needs the anywidget package (pip install anywidget)")
         if render == "ipympl" and not ipympl_active():
             raise ValueError("render='ipympl' needs the ipympl backend (%matplotlib widget)")
         self.render = "none" if self.static else render
         self._holding = False
-        self._held = None  # readout values held back during update() (sent after the picture)
+        self._held = None  # HTML readouts held back during update() (sent after the picture)
         self.error = None
         self._error = None
         self._image = None
+        self._picture = None
         self.widget = None
         if self.static:
             self._w = None
@@ -471,6 +511,7 @@ class _Explorer:
             _setup_ipympl_canvas(canvas)
         else:
             self.figure = _plot.new_figure(self.figsize, pyplot=False)
+        self._dpi = self.figure.dpi  # per CSS pixel; the canvas renders ratio times as many
         self.sliders = []
         self._value_labels = []
 
@@ -512,14 +553,24 @@ class _Explorer:
             self._set_html(label, f"<span {attrs}>{_value_text(s.value)}{unit}</span>")
 
     def _html(self, css_class, value=""):
+        """A readout: with the canvas picture a :class:`_Readout` that the picture widget shows
+        (sent with the picture, in one message), else an ``ipywidgets.HTML``."""
         if self._w is None:
             return None
+        if self.render == "canvas":
+            return _Readout(css_class, value)
         h = self._w.HTML(value=value)
         h.add_class(css_class)
         return h
 
     def _set_html(self, widget, value):
         if widget is None:
+            return
+        if isinstance(widget, _Readout):
+            if widget.value != value:
+                widget.value = value
+                if self._held is None:  # outside update(): show it now
+                    self._publish(picture=False)
             return
         held = getattr(self, "_held", None)
         if held is not None:  # during update(): sent after the picture
@@ -559,9 +610,10 @@ class _Explorer:
     def update(self):
         """Recompute from the current slider values, move the artists, redraw.
 
-        The new picture is sent before the new readouts: the browser handles the messages of
-        the kernel one after the other, so the readouts' HTML (the matrix, the values) would
-        otherwise hold the picture back while the browser renders it.
+        With the canvas picture, the picture and its readouts go out in one message; otherwise
+        the new picture is sent before the new readouts (the browser handles the kernel's
+        messages one after the other, so the readouts' HTML would hold the picture back). The
+        sliders' value labels follow.
         """
         self._held = {}
         try:
@@ -571,6 +623,8 @@ class _Explorer:
             self._draw()
         finally:
             held, self._held = self._held, None
+            if self.render == "canvas":  # readouts already sent with the picture are not resent
+                self._publish(picture=False)
             for widget, value in held.items():
                 if widget.value != value:
                     widget.value = value
@@ -580,7 +634,8 @@ class _Explorer:
 
     def _draw(self):
         """Redraw: only the moving artists over the saved background when that is still valid
-        (:meth:`_blit`), else the whole figure; then send the picture."""
+        (:meth:`_blit`), else the whole figure; then send the picture (True if a new picture went
+        to a canvas or Image widget)."""
         if self.render == "none":
             return
         canvas = self.figure.canvas
@@ -596,7 +651,59 @@ class _Explorer:
         else:
             if not blitted:
                 canvas.draw()
-            self._image.value = _png_fast(canvas.buffer_rgba())
+            return self._publish()
+
+    def _publish(self, picture=True):
+        """Send the canvas' current pixels as a complete PNG (unless ``picture`` is False) and,
+        with the canvas picture, the readouts' HTML in the same message. True if a new picture
+        was sent."""
+        if self.render == "canvas":
+            if self._picture is None:
+                return False
+            sent = False
+            with self._picture.hold_sync():  # one message for picture and readouts
+                if picture:
+                    png = _png_fast(self.figure.canvas.buffer_rgba())
+                    if png != self._picture.png:
+                        self._picture.png = png
+                        sent = True
+                self._picture.readouts = [r.value for r in self._readouts]
+            return sent
+        if not picture or self._image is None:
+            return False
+        png = _png_fast(self.figure.canvas.buffer_rgba())
+        if self._image.value == png:
+            return False
+        self._image.value = png
+        return True
+
+    # ---- the canvas picture: the browser's pixel ratio, the mouse -------------------------
+    def _on_ratio(self, change):
+        """Render at the browser's device pixel ratio (sharp on HiDPI screens)."""
+        ratio = float(change["new"])
+        if not (math.isfinite(ratio) and 0.25 <= ratio <= 8):
+            return
+        self._guarded(lambda: self._redraw_at(self._dpi * ratio))
+
+    def _redraw_at(self, dpi):
+        if self.figure.dpi != dpi:
+            self.figure.set_dpi(dpi)
+            self._draw()  # a new size: a full draw
+
+    def _on_pointer(self, kind, x, y):
+        """A pointer event on the picture, handed to matplotlib (a 3-D axes turns with it);
+        True if a new picture was sent."""
+        from ._picture import mouse_event
+
+        try:
+            mouse_event(self.figure, kind, x, y, self._picture.width)
+            if self._blit_key() == self._background_key:
+                return False  # the camera did not move (a press, a click outside the axes)
+            self._clear_error()
+            return bool(self._draw())  # a new camera: a full draw saves its background
+        except Exception:
+            self._show_error(traceback.format_exc())
+            return False
 
     # ---- blitting: a saved background, the moving artists drawn over it ------------------
     def _moving_artists(self):
@@ -689,13 +796,18 @@ class _Explorer:
         show = caption and title is not None and not self._captioned
         if show:
             title.set_text(self.caption)
+        hidpi = self.figure.dpi != self._dpi  # rendered for a HiDPI browser: the thumbnail is not
         try:
             buf = io.BytesIO()
-            self.figure.canvas.print_png(buf)
+            if hidpi:
+                self.figure.canvas.print_figure(buf, format="png", dpi=self._dpi)
+            else:
+                self.figure.canvas.print_png(buf)
         finally:
             if show:
                 title.set_text("")
-                self._background = None  # it was saved with the caption in it
+            if show or hidpi:
+                self._background = None  # saved with the caption in it, or at another size
         return buf.getvalue()
 
     def _set_caption(self, text):
@@ -714,17 +826,35 @@ class _Explorer:
     # ---- layout -------------------------------------------------------------------------
     def _build_layout(self, controls, readouts):
         """Root box: controls on top, picture and readouts side by side, the error area."""
-        self._error = self._html("course-error")
         self._background = None
         self._background_key = None
         if self._w is None:
+            self._error = None
             self.widget = None
             self._image = None
             return
         w = self._w
+        self._error = w.HTML()
+        self._error.add_class("course-error")
         self._show_values()
         self._setup_blit()
-        if self.render == "ipympl":
+        if self.render == "canvas":
+            width, height = (int(round(v * self._dpi)) for v in self.figure.get_size_inches())
+            self.figure.canvas.draw()  # saves the background (see _on_full_draw) ...
+            self._background_key = self._blit_key()  # ... which holds for this state
+            self._readouts = list(readouts)
+            self._picture = _picture_class()(
+                on_pointer=self._on_pointer,
+                png=_png_fast(self.figure.canvas.buffer_rgba()),
+                width=width,
+                height=height,
+                column_px=READOUT_PX,
+                readout_classes=[r.classes for r in self._readouts],
+                readouts=[r.value for r in self._readouts],
+            )
+            self._picture.observe(self._on_ratio, names="ratio")
+            picture = self._picture
+        elif self.render == "ipympl":
             picture = self.figure.canvas
             _start_picture(picture)
             # the picture's own width, not the row's: the readouts sit right next to it
@@ -746,6 +876,17 @@ class _Explorer:
         # A readout column of fixed width beside the picture when the notebook is wide enough
         # (1920 px), below it otherwise (1280 px with the file browser open): nothing is cut off,
         # and the picture keeps its fixed size either way.
+        if self.render == "canvas":  # the picture widget shows the readouts itself
+            body = picture
+        else:
+            body = self._readout_row(picture, readouts)
+        self.widget = w.VBox([w.VBox(rows), body, self._error])
+        _BY_MODEL_ID[self.widget.model_id] = self
+        self.widget.add_class("course-explorer")
+        self.widget.add_class(f"course-{self.kind}-explorer")
+
+    def _readout_row(self, picture, readouts):
+        w = self._w
         right = w.VBox(
             readouts,
             layout=w.Layout(
@@ -753,13 +894,9 @@ class _Explorer:
             ),
         )
         right.add_class("course-readouts")
-        body = w.Box(
+        return w.Box(
             [picture, right], layout=w.Layout(flex_flow="row wrap", align_items="flex-start")
         )
-        self.widget = w.VBox([w.VBox(rows), body, self._error])
-        _BY_MODEL_ID[self.widget.model_id] = self
-        self.widget.add_class("course-explorer")
-        self.widget.add_class(f"course-{self.kind}-explorer")
 
     # ---- display ------------------------------------------------------------------------
     def _repr_mimebundle_(self, include=None, exclude=None, **kwargs):

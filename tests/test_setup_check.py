@@ -47,6 +47,10 @@ def test_missing_extension_is_reported(monkeypatch, tmp_path):
     assert all("JupyterLab extension" in p for p in problems)
     (tmp_path / "jupyter-matplotlib").mkdir()
     (tmp_path / "@jupyter-widgets" / "jupyterlab-manager").mkdir(parents=True)
+    assert run(needed=[], backend=False)[0] == [
+        f"the JupyterLab extension anywidget is not installed: {setup_check.FIX}"
+    ]
+    (tmp_path / "anywidget").mkdir()
     assert run(needed=[], backend=False)[0] == []
 
 

@@ -5,6 +5,7 @@ checks ``.matrix`` and the readouts against the library; other tests check that 
 its artists are reused, the DOM hooks, error reporting, and the grader's widget-free mode.
 """
 
+import base64
 import math
 import os
 import warnings
@@ -53,6 +54,23 @@ def _not_grading(monkeypatch):
 
 def _count_artists(fig):
     return len(fig.findobj(include_self=False))
+
+
+def _shown_png(ex):
+    """The PNG the explorer last sent to the browser (canvas picture or ipywidgets.Image)."""
+    return bytes(ex._picture.png if ex.render == "canvas" else ex._image.value)
+
+
+def _readouts_sent(ex):
+    """{CSS class: HTML} of the readouts as the browser has them."""
+    if ex.render == "canvas":
+        return dict(zip(ex._picture.readout_classes, ex._picture.readouts, strict=True))
+    out = {}
+    for w in _descendants(ex.widget):
+        if isinstance(w, ipywidgets.HTML):
+            for c in w._dom_classes:
+                out[c] = w.value
+    return out
 
 
 # ---- Euler explorer ------------------------------------------------------------------------
@@ -239,7 +257,8 @@ def test_figure_and_artists_are_reused_on_every_slider_change(factory):
     fignums = plt.get_fignums()
     n_axes = len(fig.axes)
     n_artists = _count_artists(fig)
-    png0 = ex._image.value
+    assert ex.render == "canvas"  # the default wherever widgets are shown
+    png0 = _shown_png(ex)
     for n in range(12):
         s = ex.sliders[n % len(ex.sliders)]
         s.value = s.min + (s.max - s.min) * (1 + (n * 5) % 11) / 12
@@ -247,8 +266,8 @@ def test_figure_and_artists_are_reused_on_every_slider_change(factory):
     assert plt.get_fignums() == fignums
     assert len(fig.axes) == n_axes
     assert _count_artists(fig) == n_artists
-    png = bytes(ex._image.value)
-    assert png != bytes(png0) and png.startswith(b"\x89PNG")
+    png = _shown_png(ex)
+    assert png != png0 and png.startswith(b"\x89PNG")
 
 
 @pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)
@@ -298,7 +317,9 @@ def test_a_move_from_the_browser_is_not_echoed_back(monkeypatch):
     ex.sliders[2].set_state({"value": 45})
     assert ex.sliders[2].value == 45.0
     assert [m["method"] for w, m in sent if w is ex.sliders[2]] == []
-    assert {ex._image, ex._matrix_html, ex._value_labels[2]} <= {w for w, m in sent}
+    # two messages: picture and readouts together, then the slider's value label
+    assert [w for w, m in sent] == [ex._picture, ex._value_labels[2]]
+    assert set(sent[0][1]["state"]) == {"readouts"} and sent[0][1]["buffer_paths"] == [["png"]]
     assert all(m["method"] == "update" for w, m in sent)
 
 
@@ -348,20 +369,26 @@ def test_png_encoder_round_trips_the_pixels(monkeypatch, deflate):
     assert W._fast_deflate().library == deflate
 
 
+@pytest.mark.parametrize("how", ["image", "canvas", "canvas-dragged-2x"])
 @pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)
-def test_blitted_picture_equals_a_complete_render(factory):
+def test_blitted_picture_equals_a_complete_render(factory, how):
     """An update draws only the moving artists over the saved background; the picture it sends
-    must be what a complete render (savefig) of the same state gives."""
+    must be what a complete render (savefig) of the same state gives, also after the camera was
+    turned with the mouse and at a HiDPI browser's pixel ratio."""
     import io
 
     from PIL import Image
 
-    ex = factory(render="image")
+    ex = factory(render=how.split("-")[0])
+    if how == "canvas-dragged-2x":
+        _from_browser(ex._picture, {"method": "update", "state": {"ratio": 2}, "buffer_paths": []})
+        for kind, x, y in (("press", 200, 200), ("move", 260, 230), ("release", 260, 230)):
+            ex._on_pointer(kind, x, y)
     for n in range(6):
         s = ex.sliders[n % len(ex.sliders)]
         s.value = s.min + (s.max - s.min) * (1 + (n * 5) % 11) / 12
     assert ex._background is not None  # the last updates were blitted
-    sent = np.asarray(Image.open(io.BytesIO(ex._image.value)).convert("RGB")).astype(int)
+    sent = np.asarray(Image.open(io.BytesIO(_shown_png(ex))).convert("RGB")).astype(int)
     buf = io.BytesIO()
     ex.figure.savefig(buf, format="png", dpi=ex.figure.dpi, facecolor="white")
     full = np.asarray(Image.open(buf).convert("RGB")).astype(int)
@@ -441,9 +468,8 @@ def test_dom_hooks_for_the_browser_test(factory):
     everything = _descendants(ex.widget)
     for s in ex.sliders:
         assert s in everything
-    matrices = [w for w in everything if "course-matrix" in getattr(w, "_dom_classes", ())]
-    assert len(matrices) == 1 and isinstance(matrices[0], ipywidgets.HTML)
-    html = matrices[0].value
+    assert ex._picture in everything
+    html = _readouts_sent(ex)["course-matrix"]
     assert html.count("<td ") == 9
     expected = course_lib.plotting.format_matrix(ex.matrix)
     for i in range(3):
@@ -455,12 +481,13 @@ def test_dom_hooks_for_the_browser_test(factory):
     assert any("course-error" in getattr(w, "_dom_classes", ()) for w in everything)
 
 
-def test_euler_gimbal_lock_hook_is_in_the_layout():
-    ex = W.euler_explorer()
-    lock = [
-        w for w in _descendants(ex.widget) if "course-gimbal-lock" in getattr(w, "_dom_classes", ())
-    ]
-    assert lock == [ex._lock_html]
+@pytest.mark.parametrize("render", ["canvas", "image"])
+def test_euler_gimbal_lock_hook_is_in_the_layout(render):
+    ex = W.euler_explorer(render=render)
+    assert "GIMBAL LOCK" in _readouts_sent(ex)["course-gimbal-lock"]
+    assert "hidden" in _readouts_sent(ex)["course-gimbal-lock"]
+    ex.sliders[1].value = 90  # X-Y-Z locks at theta2 = 90
+    assert "visible" in _readouts_sent(ex)["course-gimbal-lock"]
 
 
 def test_matrix_html_normalises_negative_zero():
@@ -566,11 +593,195 @@ def test_plain_control_behaves_like_a_slider_and_a_dropdown():
         d.value = "ABC"
 
 
-def test_render_argument_is_checked():
-    with pytest.raises(ValueError, match="render"):
+def test_render_argument_is_checked(monkeypatch):
+    with pytest.raises(ValueError, match="render must be None, 'canvas'.*got 'svg'"):
         W.euler_explorer(render="svg")
     with pytest.raises(ValueError, match="ipympl"):
         W.euler_explorer(render="ipympl")  # the backend here is Agg
+    monkeypatch.setattr(W, "_picture_class", lambda: None)  # no anywidget
+    with pytest.raises(ValueError, match="anywidget"):
+        W.euler_explorer(render="canvas")
+    assert W.euler_explorer().render == "image"  # without it: a PNG in an ipywidgets.Image
+
+
+# ---- the canvas picture (course_lib._picture) ----------------------------------------------
+
+
+def test_canvas_picture_sends_picture_and_readouts_in_one_message(monkeypatch):
+    ex = W.euler_explorer("ZYZ")
+    sent = []
+    monkeypatch.setattr(
+        ipywidgets.Widget,
+        "_send",
+        lambda self, msg, buffers=None: sent.append((self, msg, buffers)),
+    )
+    ex.sliders[1].value = 40
+    pictures = [(m, b) for w, m, b in sent if w is ex._picture]
+    assert len(pictures) == 1
+    msg, buffers = pictures[0]
+    assert set(msg["state"]) == {"readouts"} and msg["buffer_paths"] == [["png"]]
+    assert bytes(buffers[0]) == _shown_png(ex) and bytes(buffers[0][:8]) == b"\x89PNG\r\n\x1a\n"
+    readouts = dict(zip(ex._picture.readout_classes, msg["state"]["readouts"], strict=True))
+    assert readouts["course-matrix"] == W.matrix_html(ex.matrix)
+    assert list(readouts) == [
+        "course-formula",
+        "course-matrix",
+        "course-solutions",
+        "course-gimbal-lock",
+    ]
+    sent.clear()
+    ex.sliders[1].value = 40  # unchanged: nothing is sent
+    assert sent == []
+
+
+def test_canvas_picture_is_the_figure_at_its_css_size():
+    import io
+
+    from PIL import Image
+
+    ex = W.axis_angle_explorer()
+    p = ex._picture
+    assert (p.width, p.height) == (640, 480) == tuple(ex.figure.get_size_inches() * 100)
+    assert p.column_px == W.READOUT_PX
+    assert Image.open(io.BytesIO(p.png)).size == (640, 480)
+
+
+def test_canvas_picture_renders_at_the_browsers_pixel_ratio():
+    import io
+
+    from PIL import Image
+
+    ex = W.quaternion_explorer()
+    css = (ex._picture.width, ex._picture.height)
+    ex._picture.ratio = 2.0  # what a HiDPI browser reports
+    assert Image.open(io.BytesIO(ex._picture.png)).size == (2 * css[0], 2 * css[1])
+    assert (ex._picture.width, ex._picture.height) == css  # the same size on screen
+    ex.sliders[0].value = 0.4
+    assert Image.open(io.BytesIO(ex._picture.png)).size == (2 * css[0], 2 * css[1])
+    before = ex._picture.png
+    for bad in (0.0, float("nan"), 100.0):
+        ex._picture.ratio = bad  # ignored
+        assert ex._picture.png == before and ex.error is None
+
+
+def test_dragging_the_canvas_picture_turns_the_camera():
+    ex = W.euler_explorer("XYZ")
+    ax = ex.scene.ax
+    view = (ax.elev, ax.azim)
+    pictures = []
+    ex._picture.observe(lambda change: pictures.append(change["new"]), names="png")
+    assert ex._on_pointer("press", 240, 240) is False  # a press alone moves nothing
+    assert ex._on_pointer("move", 280, 250) is True
+    assert ex._on_pointer("move", 320, 230) is True
+    assert ex._on_pointer("release", 320, 230) is False
+    assert (ax.elev, ax.azim) != view and len(pictures) == 2
+    assert ex._on_pointer("move", 100, 100) is False  # no button held: nothing turns
+    # after the drag the updates are blitted again, over the new camera's background
+    ex.sliders[0].value = 30
+    assert ex._background is not None and ex._background_key == ex._blit_key()
+    assert ex.error is None
+
+
+def _from_browser(widget, data):
+    """A comm message from the browser, as ipywidgets' kernel side receives it."""
+    widget._handle_msg({"content": {"data": data}, "buffers": []})
+
+
+def test_canvas_picture_answers_every_pointer_event():
+    """The browser sends the next move only once the previous one is answered: with a picture,
+    or with an ack when nothing changed. The events arrive as custom comm messages."""
+    ex = W.euler_explorer("XYZ")
+    acks = []
+    ex._picture.send = lambda content, buffers=None: acks.append(content)
+    view = (ex.scene.ax.elev, ex.scene.ax.azim)
+    pointer = {"method": "custom", "content": {"kind": "press", "x": 240, "y": 240}}
+    _from_browser(ex._picture, pointer)
+    assert acks == [{"ack": True}]
+    pictures = []
+    ex._picture.observe(lambda change: pictures.append(change["new"]), names="png")
+    pointer["content"] = {"kind": "move", "x": 300, "y": 250}
+    _from_browser(ex._picture, pointer)
+    assert acks == [{"ack": True}] and len(pictures) == 1  # answered by the new picture
+    assert (ex.scene.ax.elev, ex.scene.ax.azim) != view
+    for bad in ({"kind": "nonsense"}, {"kind": "move", "x": None, "y": 3}, {"kind": "move"}):
+        _from_browser(ex._picture, {"method": "custom", "content": bad})  # ignored, answered
+    nan = {"kind": "move", "x": "nan", "y": 1}
+    _from_browser(ex._picture, {"method": "custom", "content": nan})
+    assert acks == [{"ack": True}] * 5 and len(pictures) == 1 and ex.error is None
+
+
+def test_a_failed_update_still_shows_the_new_readouts_and_the_error(monkeypatch):
+    ex = W.euler_explorer("XYZ")
+
+    def broken():
+        raise RuntimeError("drawing failed")
+
+    monkeypatch.setattr(ex, "_draw", broken)
+    ex.sliders[0].value = 30
+    assert "drawing failed" in ex.error
+    assert _readouts_sent(ex)["course-matrix"] == W.matrix_html(ex.matrix)
+    assert "drawing failed" in ex._error.value
+
+
+def test_a_failed_drag_is_shown_and_a_later_one_clears_it(monkeypatch):
+    ex = W.euler_explorer("XYZ")
+    calls = []
+    real = W._png_fast
+
+    def flaky(rgba):
+        calls.append(1)
+        if len(calls) == 1:
+            raise RuntimeError("no PNG")
+        return real(rgba)
+
+    monkeypatch.setattr(W, "_png_fast", flaky)
+    assert ex._on_pointer("press", 240, 240) is False and calls == []  # nothing to draw
+    assert ex._on_pointer("move", 280, 250) is False and "no PNG" in ex.error
+    assert ex._on_pointer("move", 300, 260) is True and ex.error is None
+
+
+def test_the_browsers_pixel_ratio_is_not_echoed_back(monkeypatch):
+    ex = W.euler_explorer("XYZ")
+    sent = []
+    monkeypatch.setattr(
+        ipywidgets.Widget, "_send", lambda self, msg, buffers=None: sent.append((self, msg))
+    )
+    _from_browser(ex._picture, {"method": "update", "state": {"ratio": 2}, "buffer_paths": []})
+    assert [m["method"] for w, m in sent if w is ex._picture] == ["update"]  # the new picture
+    assert "ratio" not in sent[0][1]["state"]
+
+
+def test_the_thumbnail_keeps_the_css_size_at_a_hidpi_ratio():
+    import io
+
+    from PIL import Image
+
+    ex = W.euler_explorer("XYZ")
+    ex._picture.ratio = 2.0
+    png = base64.b64decode(ex._repr_mimebundle_()["image/png"])
+    assert Image.open(io.BytesIO(png)).size == (480, 480)
+    ex.sliders[0].value = 20  # the live picture is still rendered at 2x afterwards
+    assert Image.open(io.BytesIO(ex._picture.png)).size == (960, 960)
+
+
+def test_canvas_picture_takes_the_browsers_pixel_ratio_as_a_state_update():
+    import io
+
+    from PIL import Image
+
+    ex = W.euler_explorer("XYZ")
+    _from_browser(ex._picture, {"method": "update", "state": {"ratio": 2}, "buffer_paths": []})
+    assert ex._picture.ratio == 2.0 and ex.figure.dpi == 200.0
+    assert Image.open(io.BytesIO(ex._picture.png)).size == (960, 960)
+
+
+def test_canvas_picture_browser_side_is_self_contained():
+    """The ES module ships with the package: nothing to fetch (offline, no CDN)."""
+    from course_lib import _picture
+
+    esm = _picture._ESM
+    assert "export default { render }" in esm
+    assert "http" not in esm and "import " not in esm
 
 
 # ---- a real kernel with ipympl -------------------------------------------------------------
@@ -581,7 +792,9 @@ KERNEL_CELLS = [
 import matplotlib, numpy as np
 from course_lib.widgets import euler_explorer, axis_angle_explorer, quaternion_explorer
 from course_lib import matrix_from_euler
-ex = euler_explorer("XYZ")
+d = euler_explorer("XYZ")  # the default: the course's canvas picture, under ipympl too
+assert d.render == "canvas" and d._picture in d.widget.children[1:], d.render
+ex = euler_explorer("XYZ", render="ipympl")  # ipympl's canvas, on request
 ex.sliders[0].value = 60
 ex.sliders[1].value = 45
 ex.sliders[2].value = -75
@@ -606,8 +819,9 @@ del canvas.send
 ex
 """,
     """
-aa = axis_angle_explorer(); aa.sliders[2].value = 45
+aa = axis_angle_explorer(render="ipympl"); aa.sliders[2].value = 45
 q = quaternion_explorer(); q.sliders[0].value = 0.5
+assert q.render == "canvas" and q._picture.png.startswith(b"\\x89PNG")
 assert aa.error is None and q.error is None
 print(type(ex.figure.canvas).__module__, len(matplotlib.pyplot.get_fignums()))
 q

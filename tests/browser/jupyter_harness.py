@@ -728,9 +728,12 @@ def visible_problems(
     return problems
 
 
+# The picture of an explorer (course_lib._picture) or of an ipympl figure: its canvas.
+_CANVAS = "'.course-picture-canvas, .jupyter-matplotlib-canvas-div canvas'"
+
 _CANVAS_STATE_JS = r"""
 (scope) => {
-  const canvas = scope.querySelector('.jupyter-matplotlib-canvas-div canvas');
+  const canvas = scope.querySelector(__CANVAS__);
   if (!canvas) {
     const text = [...scope.querySelectorAll('.jp-OutputArea-output')]
         .map(n => n.textContent || '').find(t => /(^|\n)Canvas\(/.test(t));
@@ -752,7 +755,7 @@ _CANVAS_STATE_JS = r"""
   }
   return {state: 'image', detail: `${canvas.width}x${canvas.height} px, ${colours.size}+ colours`};
 }
-"""
+""".replace("__CANVAS__", _CANVAS)
 
 
 def canvas_render_state(scope_locator) -> dict:
@@ -826,7 +829,8 @@ def disable_lab_plugins(server: JupyterServer, plugin_ids: list[str]) -> Path:
     """Disable JupyterLab plugins for the pages opened from now on (simulates a missing
     frontend extension); returns the page_config.json written, to be removed afterwards.
 
-    ipympl's plugin is ``matplotlib-jupyter:main`` (not its package name), the widget manager's
+    ipympl's plugin is ``matplotlib-jupyter:main`` (not its package name), anywidget's (the
+    explorers' pictures) ``anywidget``, the widget manager's
     ``@jupyter-widgets/jupyterlab-manager``.
     """
     path = server.scratch / "jupyter-config" / "labconfig" / "page_config.json"
@@ -1025,10 +1029,10 @@ _EXPLORER_STATE_JS = r"""
     quaternion: quat,
     gimbalLock: lock ? {visible: !!(lock.offsetWidth || lock.offsetHeight),
                         text: lock.innerText.trim()} : null,
-    hasFigure: !!scope.querySelector('.jupyter-matplotlib-canvas-div canvas'),
+    hasFigure: !!scope.querySelector(__CANVAS__),
   };
 }
-"""
+""".replace("__CANVAS__", _CANVAS)
 
 # Watches one slider move: the keydown's time stamp, then on every animation frame whether the
 # readout's text (the matrix, unless told otherwise) and the figure's pixels differ from what
@@ -1038,11 +1042,11 @@ _EXPLORER_STATE_JS = r"""
 # frame cost the page itself 2-5 ms per frame, which delayed the very picture being timed.
 _WATCH_JS = r"""
 (root, readoutSelector) => {
-  const scope = root.querySelector('.jupyter-matplotlib-canvas-div canvas') ? root
+  const scope = root.querySelector(__CANVAS__) ? root
       : (root.closest('.jp-OutputArea') || root);
-  const canvas = scope.querySelector('.jupyter-matplotlib-canvas-div canvas');
+  const canvas = scope.querySelector(__CANVAS__);
   const readout = scope.querySelector(readoutSelector);
-  if (!canvas) throw new Error('the explorer has no ipympl canvas');
+  if (!canvas) throw new Error('the explorer has no picture canvas');
   if (!readout) throw new Error(`the explorer has no readout ${readoutSelector}`);
   const ctx = canvas.getContext('2d');
   const pixels = () => new Uint32Array(
@@ -1087,7 +1091,7 @@ _WATCH_JS = r"""
   };
   requestAnimationFrame(tick);
 }
-"""
+""".replace("__CANVAS__", _CANVAS)
 
 # The explorers and the ipympl figures of one notebook panel, with the model index of their cell.
 _EXPLORERS_JS = r"""
@@ -1213,6 +1217,74 @@ def frame_from_label(label: str | None) -> str:
     if "space" in text or "fixed" in text:
         return "space"
     raise BrowserTestError(f"cannot read the frame from the toggle buttons: {label!r}")
+
+
+_QUIET_JS = r"""
+async ([quietMs, timeoutMs]) => {
+  const t0 = performance.now();
+  let last = t0, longTasks = 0;
+  const note = (list) => {
+    for (const e of list.getEntries()) {
+      longTasks++;
+      last = Math.max(last, e.startTime + e.duration);
+    }
+  };
+  const observer = new PerformanceObserver(note);
+  observer.observe({type: 'longtask'});  // from now on: the page's earlier tasks are not known
+  while (true) {
+    await new Promise(r => setTimeout(r, 100));
+    const now = performance.now();
+    if (now - last >= quietMs || now - t0 >= timeoutMs) {
+      observer.disconnect();
+      return {waited: now - t0, quiet: now - last >= quietMs, longTasks};
+    }
+  }
+}
+"""
+
+
+def cpu_times() -> tuple[float, float]:
+    """(busy, total) CPU time of the whole machine so far, in clock ticks (``/proc/stat``;
+    ``(0, 0)`` where there is none, which makes every reading 0% busy)."""
+    try:
+        with open("/proc/stat") as f:
+            fields = [float(v) for v in f.readline().split()[1:]]
+    except OSError:  # not Linux
+        return 0.0, 0.0
+    idle = fields[3] + (fields[4] if len(fields) > 4 else 0.0)  # idle + iowait
+    total = sum(fields[:8])  # user nice system idle iowait irq softirq steal
+    return total - idle, total
+
+
+def cpu_busy_since(start: tuple[float, float]) -> float:
+    """The fraction of all CPUs busy since ``start`` (a :func:`cpu_times` reading)."""
+    busy, total = cpu_times()
+    return (busy - start[0]) / max(total - start[1], 1e-9)
+
+
+def wait_machine_quiet(busy: float = 0.35, window: float = 0.5, timeout: float = 10.0) -> dict:
+    """Wait until the machine's CPUs were at most ``busy`` busy over ``window`` seconds, at most
+    ``timeout`` seconds: after Run All the kernel, the server and the browser go on working for
+    a moment, and a key press timed then measures their work too.
+    Returns ``{"waited": s, "busy": fraction of the last window, "quiet": bool}``."""
+    t0 = time.monotonic()
+    while True:
+        start = cpu_times()
+        time.sleep(window)
+        now = cpu_busy_since(start)
+        waited = time.monotonic() - t0
+        if now <= busy or waited >= timeout:
+            return {"waited": waited, "busy": now, "quiet": now <= busy}
+
+
+def wait_page_quiet(page, quiet: float = 1.0, timeout: float = 15.0) -> dict:
+    """Wait until the page has run no long task (over 50 ms, the browser's Long Tasks API) for
+    ``quiet`` seconds, at most ``timeout`` seconds: after Run All, JupyterLab goes on typesetting
+    and laying out the notebook for a few seconds, and a key press timed then measures that
+    work too. Returns ``{"waited": s, "quiet": bool, "longTasks": n}``."""
+    out = page.evaluate(_QUIET_JS, [quiet * 1000.0, timeout * 1000.0])
+    out["waited"] = out["waited"] / 1000.0
+    return out
 
 
 def move_slider(
@@ -1424,7 +1496,7 @@ def browser_picture(scope_locator):
     from PIL import Image
 
     url = scope_locator.evaluate(
-        "(n) => n.querySelector('.jupyter-matplotlib-canvas-div canvas').toDataURL('image/png')"
+        "(n) => n.querySelector(__CANVAS__).toDataURL('image/png')".replace("__CANVAS__", _CANVAS)
     )
     raw = base64.b64decode(url.split(",", 1)[1])
     image = Image.open(io.BytesIO(raw))
@@ -1470,13 +1542,13 @@ def explorer_boxes(root) -> dict:
       const box = (n) => { if (!n) return null; const b = n.getBoundingClientRect();
                            return {x: b.x - o.x, y: b.y - o.y, right: b.right - o.x,
                                    bottom: b.bottom - o.y, w: b.width, h: b.height}; };
-      const canvas = r.querySelector('.jupyter-matplotlib-canvas-div canvas');
+      const canvas = r.querySelector(__CANVAS__);
       const readouts = [...r.querySelectorAll('.course-matrix, .course-quaternion, .course-axis,'
           + ' .course-solutions, .course-formula, .course-eigenvalues, .course-rodrigues')];
       const tracks = [...r.querySelectorAll('.course-slider .noUi-target')].map(box);
       return {root: {x: o.x, y: o.y}, canvas: box(canvas), readouts: readouts.map(box), tracks,
               matrix: box(r.querySelector('.course-matrix'))};
-    }"""
+    }""".replace("__CANVAS__", _CANVAS)
     )
 
 

@@ -36,6 +36,8 @@ from jupyter_harness import (
     ARTIFACTS_DIR,
     BrowserTestError,
     browser_picture,
+    cpu_busy_since,
+    cpu_times,
     explorer_boxes,
     explorer_state,
     explorers_on_page,
@@ -51,6 +53,8 @@ from jupyter_harness import (
     wait_all_cells_ran,
     wait_canvas_image,
     wait_kernel_ready,
+    wait_machine_quiet,
+    wait_page_quiet,
 )
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
@@ -65,7 +69,7 @@ LEFT_BY_THE_CELLS = {
 }
 MATCH_TIMEOUT = 10.0  # s for the browser's picture to equal the kernel's after a change
 MAX_UNMATCHED = 40  # pixels without a close match (a ghost label is a few hundred)
-KEY_MOVES = 5
+KEY_MOVES = 11
 
 
 def _kernel_values(page, path: str, model_id: str) -> list[float]:
@@ -195,11 +199,19 @@ def test_run_all_never_leaves_a_blank_torn_or_stale_explorer(
             )
         run_s.append(time.monotonic() - t_run)
 
-    # After key presses the picture is still the kernel's complete render.
+    # After key presses the picture is still the kernel's complete render. The presses are
+    # timed once the page has settled (JupyterLab typesets and lays out the notebook for a few
+    # seconds after Run All) and the machine has calmed down (kernel, server and browser finish
+    # their Run All work), as a student moving a slider meets it; how busy the CPUs were during
+    # the presses is printed with the figure.
+    settled = wait_page_quiet(page)
+    machine = wait_machine_quiet()
     slider = explorer_state(root, n)["sliders"][0]
     key = "ArrowRight" if slider["exact"] + KEY_MOVES <= slider["max"] else "ArrowLeft"
+    during = cpu_times()
     for _ in range(KEY_MOVES):
         image_ms.append(move_slider(page, root, 0, key, timeout=3.0, sliders=n)["image_ms"])
+    busy = cpu_busy_since(during)
     wait_picture_matches_kernel(
         page, path, root, first["model_id"], f"{path} after {KEY_MOVES} x {key} on slider 0"
     )
@@ -218,7 +230,12 @@ def test_run_all_never_leaves_a_blank_torn_or_stale_explorer(
         f"each, checks included), every explorer equal to the kernel's render after "
         f"{max(waits):.1f} s at most; key press -> new canvas image median "
         f"{statistics.median(image_ms):.0f} ms (min {min(image_ms):.0f}, max {max(image_ms):.0f}; "
-        f"target 50 ms); kernel update {kernel_ms[0][0]:.1f} ms wall, {kernel_ms[0][1]:.1f} ms "
+        f"target 50 ms; timed after {settled['waited']:.1f} s for a settled page"
+        f"{'' if settled['quiet'] else ', which never came'} and {machine['waited']:.1f} s for "
+        f"the machine to calm down (to {100 * machine['busy']:.0f}% of its 2 CPUs busy"
+        f"{'' if machine['quiet'] else ', not below 35%'}); during the presses the CPUs were "
+        f"{100 * busy:.0f}% busy); "
+        f"kernel update {kernel_ms[0][0]:.1f} ms wall, {kernel_ms[0][1]:.1f} ms "
         f"main-thread CPU (target 10 ms); load average "
         f"{os.getloadavg()[0]:.1f}; screenshot {shot.name}"
     )
@@ -280,3 +297,99 @@ def test_explorers_start_exactly_where_the_notebooks_say(lab_page, jupyter_serve
         f"explorer starts: exact (polar 35.2644°, Z-Y-Z 174.2315/48.1897/-95.7685); slider tracks "
         f"{tracks[0][0]} px in every explorer; gimbal-lock note moved the layout {moved:.0f} px"
     )
+
+
+def _kernel_view(page, path: str, model_id: str) -> dict:
+    code = (
+        "import json as _j\n"
+        "from course_lib.widgets import _BY_MODEL_ID as _course_x\n"
+        f"_e = _course_x[{model_id!r}]\n"
+        "print(_j.dumps({'elev': float(_e.scene.ax.elev), 'azim': float(_e.scene.ax.azim),"
+        " 'dpi': float(_e.figure.dpi), 'error': _e.error}))"
+    )
+    import json
+
+    return json.loads(kernel_exec(page, path, code))
+
+
+def _canvas_size(root) -> dict:
+    return root.evaluate(
+        "(r) => { const c = r.querySelector('.course-picture-canvas'); const b = "
+        "c.getBoundingClientRect(); return {w: c.width, h: c.height, css: b.width, "
+        "cssH: b.height, drawn: +(c.dataset.pictures || 0)}; }"
+    )
+
+
+def test_dragging_the_picture_turns_the_view(lab_page, jupyter_server, browser_report):
+    """A drag on an explorer's picture turns the 3-D view in the kernel (matplotlib's own mouse
+    rotation), and the browser then shows the kernel's render of the new camera."""
+    page = lab_page
+    page.set_viewport_size({"width": 1280, "height": 800})
+    state = _open_and_run(page, jupyter_server, EXPLORER_STARTS)
+    explorers = _explorers_with_ids(page, state)
+    e = next(x for x in explorers if x["kind"] == "euler")
+    root = page.locator(".jp-NotebookPanel:visible").first.locator(".course-explorer").nth(e["nth"])
+    root.scroll_into_view_if_needed()
+    wait_picture_matches_kernel(page, EXPLORER_STARTS, root, e["model_id"], "before the drag")
+    before = _kernel_view(page, EXPLORER_STARTS, e["model_id"])
+    drawn = _canvas_size(root)["drawn"]
+    box = root.locator(".course-picture-canvas").bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 80, y + 30, steps=8)
+    page.mouse.up()
+    deadline = time.monotonic() + MATCH_TIMEOUT
+    after = _kernel_view(page, EXPLORER_STARTS, e["model_id"])
+    while (after["elev"], after["azim"]) == (before["elev"], before["azim"]):
+        assert time.monotonic() < deadline, f"the drag did not turn the view: {after}"
+        time.sleep(0.2)
+        after = _kernel_view(page, EXPLORER_STARTS, e["model_id"])
+    assert after["error"] is None, after["error"]
+    waited = wait_picture_matches_kernel(
+        page, EXPLORER_STARTS, root, e["model_id"], "after a drag on the picture"
+    )
+    assert _canvas_size(root)["drawn"] > drawn
+    save_screenshot(root, "fixture-euler-after-drag-1280.png")
+    browser_report.append(
+        f"drag on the picture: the view turned from (elev {before['elev']:.1f}, azim "
+        f"{before['azim']:.1f}) to ({after['elev']:.1f}, {after['azim']:.1f}); the browser showed "
+        f"the kernel's render {waited:.1f} s later"
+    )
+
+
+def test_pictures_are_sharp_on_a_hidpi_screen(lab_page, jupyter_server, browser_report):
+    """With a device pixel ratio of 2 the kernel renders twice the pixels; the picture keeps its
+    size on screen and equals the kernel's render."""
+    page = lab_page
+    cdp = page.context.new_cdp_session(page)
+    cdp.send(
+        "Emulation.setDeviceMetricsOverride",
+        {"width": 1280, "height": 800, "deviceScaleFactor": 2, "mobile": False},
+    )
+    try:
+        state = _open_and_run(page, jupyter_server, EXPLORER_STARTS)
+        assert page.evaluate("() => window.devicePixelRatio") == 2
+        explorers = _explorers_with_ids(page, state)
+        panel = page.locator(".jp-NotebookPanel:visible").first
+        sizes = []
+        for e in explorers:
+            root = panel.locator(".course-explorer").nth(e["nth"])
+            root.scroll_into_view_if_needed()
+            deadline = time.monotonic() + MATCH_TIMEOUT
+            while _kernel_view(page, EXPLORER_STARTS, e["model_id"])["dpi"] != 200.0:
+                assert time.monotonic() < deadline, "the kernel never rendered at 2x"
+                time.sleep(0.2)
+            wait_picture_matches_kernel(
+                page, EXPLORER_STARTS, root, e["model_id"], f"{e['kind']} explorer at 2x"
+            )
+            size = _canvas_size(root)
+            assert (size["w"], size["h"]) == (2 * size["css"], 2 * size["cssH"]), size
+            sizes.append(f"{e['kind']} {size['w']}x{size['h']} px in {size['css']:.0f} CSS px")
+        save_screenshot(
+            panel.locator(".course-explorer").nth(explorers[0]["nth"]), "fixture-2x.png"
+        )
+    finally:
+        cdp.send("Emulation.clearDeviceMetricsOverride")
+        cdp.detach()
+    browser_report.append("device pixel ratio 2: " + "; ".join(sizes))

@@ -582,10 +582,10 @@ def test_a_dead_kernel_fails_the_wait_at_once(lab_page, jupyter_server):
 @pytest.mark.parametrize(
     ("plugin", "expected"),
     [
-        ("matplotlib-jupyter:main", "Failed to load model class 'MPLCanvasModel'"),
+        ("anywidget", "Failed to load model class 'AnyModel'"),
         ("@jupyter-widgets/jupyterlab-manager", "the page shows no widget at all"),
     ],
-    ids=["ipympl-frontend-missing", "widget-manager-missing"],
+    ids=["picture-frontend-missing", "widget-manager-missing"],
 )
 def test_a_missing_widget_frontend_fails_with_a_clear_message(
     lab_page, jupyter_server, plugin, expected

@@ -13,7 +13,7 @@ change, so a rerun starts at once), then runs repo2docker's two build steps on t
   notebook never render), and ``pip check`` must find no broken requirement;
 * in Chromium, on a JupyterLab server started from that environment (the browser tests'
   harness), the Euler-angle notebook runs to the end with no error, every explorer it displays
-  is rendered with its ipympl figure painted, and a key press on the dice explorer's slider
+  is rendered with its picture painted, and a key press on the dice explorer's slider
   changes its figure and its matrix readout;
 * the server has the course's JupyterLab setting (``jupyter/overrides.d/course_lib.json``,
   installed by ``pip install .``): widget messages are not sent to kernel subshells. Without it,
@@ -163,7 +163,9 @@ def hub_env(deploy_report) -> dict:
         _pip(python, ["--quiet", "."], log)
         stamp.write_text(json.dumps({"key": key, "base": base, "lock": lock.name}))
     info = json.loads(stamp.read_text())
-    now = installed_versions(python, ["jupyterlab", "notebook", "ipympl", "jupyterlab-widgets"])
+    now = installed_versions(
+        python, ["jupyterlab", "notebook", "ipympl", "anywidget", "jupyterlab-widgets"]
+    )
     check = subprocess.run([str(python), "-m", "pip", "check"], capture_output=True, text=True)
     deploy_report.append(
         f"hub env ({'reused' if reused else 'built'} in {time.monotonic() - t0:.0f} s): "
@@ -186,7 +188,8 @@ def test_requirements_lift_the_pinned_server_stack(hub_env):
     assert now["notebook"] is None or Version(now["notebook"]) >= Version("7.5"), (
         f"Notebook {now['notebook']} is left, which pins JupyterLab below 4.5"
     )
-    assert now["ipympl"] and now["jupyterlab-widgets"], "ipympl / jupyterlab_widgets missing"
+    missing = [n for n in ("ipympl", "anywidget", "jupyterlab-widgets") if not now[n]]
+    assert not missing, f"missing in the hub environment: {missing}"
     check = hub_env["pip_check"]
     assert check.returncode == 0, f"pip check in the hub environment:\n{check.stdout}"
 

@@ -180,7 +180,7 @@ def test_build_installs_the_course_requirements(r2d):
     got = specs(read_requirements(r2d["copy"] / "requirements.txt"))
     missing = sorted(set(wanted) - set(got))
     assert not missing, f"requirements.txt does not bring {missing} from environment.txt"
-    for name in ("numpy", "matplotlib", "ipywidgets", "ipympl", "sympy", "jupyterlab"):
+    for name in ("numpy", "matplotlib", "ipywidgets", "ipympl", "anywidget", "sympy", "jupyterlab"):
         assert name in got, f"requirements.txt does not install {name}"
     # course_lib itself: `-e .` in the requirements, or repo2docker's `pip install .` step.
     local = "-e ." in read_requirements(r2d["copy"] / "requirements.txt")
