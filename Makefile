@@ -29,7 +29,7 @@ $(BIN)/python:
 	$(BIN)/python -m pip install --quiet --upgrade pip
 
 $(VENV)/.setup-done: $(BIN)/python environment.txt pyproject.toml jupyter/overrides.d/course_lib.json \
-		jupyter/jupyter_server_config.d/course_lib.json
+		jupyter/jupyter_server_config.d/course_lib.json jupyter/labconfig/page_config.d/course_lib.json
 	@echo ">>> installing the course requirements from environment.txt (first time: 1-3 minutes)"
 	$(BIN)/python -m pip install --quiet -r environment.txt
 	@# The course's JupyterLab setting and server extension (docs/deploying.md); `pip install -e .`
@@ -40,6 +40,9 @@ $(VENV)/.setup-done: $(BIN)/python environment.txt pyproject.toml jupyter/overri
 	@# websockets), enabled for the server of this environment.
 	@mkdir -p $(VENV)/etc/jupyter/jupyter_server_config.d
 	@cp jupyter/jupyter_server_config.d/course_lib.json $(VENV)/etc/jupyter/jupyter_server_config.d/
+	@# JupyterLab without its busy tab icon (docs/deploying.md: each slider move re-requested it).
+	@mkdir -p $(VENV)/etc/jupyter/labconfig/page_config.d
+	@cp jupyter/labconfig/page_config.d/course_lib.json $(VENV)/etc/jupyter/labconfig/page_config.d/
 	@touch $@
 
 $(VENV)/.setup-test-done: $(VENV)/.setup-done

@@ -4,9 +4,10 @@ An explorer renders its figure with Agg in the kernel. Each slider move sends **
 to this widget: the new picture as a complete PNG (the ``png`` trait, a binary buffer) together
 with the readouts' HTML (``readouts``, one string per readout). The browser side is the small
 ES module below, run by anywidget (shipped with the package: no build step, nothing fetched from
-the network). It decodes the PNG (as a data URL: decoded by the page itself, about 1 ms), then
-draws it on its canvas and puts the new readouts in place in the same task, so picture and
-numbers change in the same frame. While one picture is being decoded, only the newest of those
+the network). It decodes the PNG (as a data URL: decoded by the page itself, about 1 ms) and,
+in the first animation frame in which the image is complete (or at its load event, if that comes
+first), draws it on its canvas and puts the new readouts in place in the same task, so picture
+and numbers change in the same frame. While one picture is being decoded, only the newest of those
 that arrive meanwhile is kept, and each is complete, so a picture can be late but never torn.
 
 Why not ipympl's canvas and an ``ipywidgets.HTML`` per readout: ipympl's browser side loads each
@@ -86,7 +87,11 @@ function render({ model, el }) {
 
   // A PNG's bytes as an image, through a data URL: decoded by the page itself, 1 ms here for an
   // explorer's picture, against 4 ms (idle) to 20 ms (busy page) through a blob URL or
-  // createImageBitmap, which read the bytes back through the browser's blob storage.
+  // createImageBitmap, which read the bytes back through the browser's blob storage. The image
+  // is ready (complete) soon after its source is set, but its load event is a task of its own
+  // that the page's other work (the kernel's next messages, a frame) can hold back by 5-15 ms:
+  // so it is also looked at in each animation frame, and drawn in the first one where it is
+  // complete, before that frame is painted; whichever comes first, the frame or the event.
   function load(data) {
     const bytes = ArrayBuffer.isView(data)
       ? new Uint8Array(data.buffer, data.byteOffset, data.byteLength)
@@ -97,12 +102,25 @@ function render({ model, el }) {
     }
     return new Promise((resolve) => {
       const image = new Image();
-      image.onload = () => resolve(image);
+      let settled = false;
+      const settle = (result) => {
+        if (!settled) {
+          settled = true;
+          resolve(result);
+        }
+      };
+      image.onload = () => settle(image);
       image.onerror = () => {
         console.error("course_lib picture: cannot decode a picture");
-        resolve(null);
+        settle(null);
       };
       image.src = "data:image/png;base64," + btoa(text);
+      const check = () => {
+        if (settled || !alive) return;
+        if (image.complete && image.naturalWidth > 0) settle(image);
+        else requestAnimationFrame(check);
+      };
+      requestAnimationFrame(check);
     });
   }
 

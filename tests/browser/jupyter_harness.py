@@ -1057,12 +1057,27 @@ _WATCH_JS = r"""
   const old = window.__courseWatch;
   if (old && old.restore) old.restore();
   window.__courseWatch = w;
-  let drawn = false;
-  const wrapped = [];
+  // A picture drawn by an animation frame callback (or a promise it settles) is painted with
+  // that frame; one drawn in any other task, with the next frame. Every callback runs wrapped
+  // to tell which: ``inFrame`` holds from its start until the microtasks it queued have run.
+  let drawn = false, drawnAt = null, frameTime = null, frameStamp = null, inFrame = false;
+  const ownRaf = window.requestAnimationFrame;
+  window.requestAnimationFrame = function (callback) {
+    return ownRaf.call(window, (ts) => {
+      if (ts !== frameStamp) { frameStamp = ts; frameTime = performance.now(); }
+      inFrame = true;
+      try { return callback(ts); } finally { queueMicrotask(() => { inFrame = false; }); }
+    });
+  };
+  const wrapped = [() => { window.requestAnimationFrame = ownRaf; }];
   for (const name of ['drawImage', 'putImageData']) {
     const own = Object.prototype.hasOwnProperty.call(ctx, name);
     const original = ctx[name];
-    ctx[name] = function (...args) { drawn = true; return original.apply(this, args); };
+    ctx[name] = function (...args) {
+      if (!drawn) drawnAt = inFrame ? frameTime : null;
+      drawn = true;
+      return original.apply(this, args);
+    };
     wrapped.push(() => { if (own) ctx[name] = original; else delete ctx[name]; });
   }
   w.restore = () => { while (wrapped.length) wrapped.pop()(); };
@@ -1077,19 +1092,21 @@ _WATCH_JS = r"""
   };
   const tick = () => {
     if (w.done) { w.restore(); return; }
+    const t = frameTime;  // this frame's time (set by the wrapper)
     if (w.t0 !== null) {
       w.frames++;
-      const t = performance.now();
       if (w.tText === null && readout.textContent !== baseText) w.tText = t;
       if (w.tImage === null && (drawn || w.frames % 10 === 0)) {
+        const at = drawn && drawnAt !== null && drawnAt >= w.t0 ? drawnAt : t;
         drawn = false;
-        if (differs()) w.tImage = t;
+        drawnAt = null;
+        if (differs()) w.tImage = at;
       }
       if (w.tText !== null && w.tImage !== null) { w.done = true; w.restore(); return; }
     }
-    requestAnimationFrame(tick);
+    window.requestAnimationFrame(tick);
   };
-  requestAnimationFrame(tick);
+  window.requestAnimationFrame(tick);
 }
 """.replace("__CANVAS__", _CANVAS)
 

@@ -208,10 +208,19 @@ def test_run_all_never_leaves_a_blank_torn_or_stale_explorer(
     machine = wait_machine_quiet()
     slider = explorer_state(root, n)["sliders"][0]
     key = "ArrowRight" if slider["exact"] + KEY_MOVES <= slider["max"] else "ArrowLeft"
+    requests = []  # what the page asks the server for meanwhile (JupyterLab's busy tab icon?)
+    page.on("request", requests.append)
     during = cpu_times()
     for _ in range(KEY_MOVES):
         image_ms.append(move_slider(page, root, 0, key, timeout=3.0, sliders=n)["image_ms"])
     busy = cpu_busy_since(during)
+    page.remove_listener("request", requests.append)
+    icons = [r.url for r in requests if "/favicon" in r.url]
+    assert not icons, (
+        f"{path}: during {KEY_MOVES} key presses the page requested {len(icons)} tab icon(s) "
+        f"({icons[0]}): JupyterLab's busy favicon is on, which holds each new picture back "
+        "(jupyter/labconfig/page_config.d/course_lib.json, installed by make setup, turns it off)"
+    )
     wait_picture_matches_kernel(
         page, path, root, first["model_id"], f"{path} after {KEY_MOVES} x {key} on slider 0"
     )
@@ -234,7 +243,7 @@ def test_run_all_never_leaves_a_blank_torn_or_stale_explorer(
         f"{'' if settled['quiet'] else ', which never came'} and {machine['waited']:.1f} s for "
         f"the machine to calm down (to {100 * machine['busy']:.0f}% of its 2 CPUs busy"
         f"{'' if machine['quiet'] else ', not below 35%'}); during the presses the CPUs were "
-        f"{100 * busy:.0f}% busy); "
+        f"{100 * busy:.0f}% busy, and the page made {len(requests)} request(s) to the server); "
         f"kernel update {kernel_ms[0][0]:.1f} ms wall, {kernel_ms[0][1]:.1f} ms "
         f"main-thread CPU (target 10 ms); load average "
         f"{os.getloadavg()[0]:.1f}; screenshot {shot.name}"

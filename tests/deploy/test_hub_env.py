@@ -63,6 +63,8 @@ pytestmark = [pytest.mark.browser, pytest.mark.slow]
 CACHE = REPO_ROOT / ".cache" / "hub-server-env"
 OVERRIDES = "jupyter/overrides.d/course_lib.json"
 SERVER_CONFIG = "jupyter/jupyter_server_config.d/course_lib.json"
+PAGE_CONFIG = "jupyter/labconfig/page_config.d/course_lib.json"
+FAVICON_BUSY = "@jupyterlab/application-extension:faviconbusy"
 KERNELS_SETTINGS = "@jupyterlab/apputils-extension:kernels-settings"
 NOTEBOOK = "notebooks/06_euler_angles.ipynb"
 #: The server stack as repo2docker's lock file names it (conda names), pip names beside.
@@ -224,6 +226,27 @@ def test_hub_server_loads_the_course_server_extension(hub_server):
     assert "kernel websockets send without Nagle's delay" in log, (
         f"the hub server did not load course_lib.server_extension ({SERVER_CONFIG} is not in "
         f"<env>/etc/jupyter/jupyter_server_config.d):\n{hub_server.log_tail()}"
+    )
+
+
+def test_hub_server_serves_jupyterlab_without_the_busy_favicon(hub_server):
+    """``pip install .`` installs the course's page config: the page JupyterLab serves disables
+    the plugin that re-requested the tab icon on every slider move."""
+    import urllib.request
+
+    request = urllib.request.Request(hub_server.url("/lab"))
+    request.add_header("Authorization", f"token {hub_server.token}")
+    with urllib.request.urlopen(request, timeout=10) as response:
+        html = response.read().decode()
+    match = re.search(
+        r'<script id="jupyter-config-data" type="application/json">(.*?)</script>', html, re.S
+    )
+    assert match, "the hub server's /lab page has no jupyter-config-data"
+    disabled = json.loads(match.group(1)).get("disabledExtensions", [])
+    assert FAVICON_BUSY in disabled, (
+        f"the hub server's JupyterLab still has {FAVICON_BUSY} ({PAGE_CONFIG} is not in "
+        f"<env>/etc/jupyter/labconfig/page_config.d; it comes with `pip install .`); disabled: "
+        f"{disabled}"
     )
 
 

@@ -219,6 +219,15 @@ def test_build_installs_the_course_server_extension(r2d):
         assert config["ServerApp"]["jpserver_extensions"]["course_lib.server_extension"], name
 
 
+def test_build_installs_the_course_page_config(r2d):
+    """``pip install .`` installs the page config that turns off JupyterLab's busy tab icon into
+    the image's ``etc/jupyter/labconfig/page_config.d``."""
+    steps = run_steps(r2d["dockerfile"])
+    index_of(steps, r"pip install --no-cache-dir \.$")
+    for name, config in _data_files(r2d, "etc/jupyter/labconfig/page_config.d"):
+        assert config["disabledExtensions"]["@jupyterlab/application-extension:faviconbusy"], name
+
+
 def test_build_runs_postbuild_which_makes_the_workspace(r2d):
     steps = run_steps(r2d["dockerfile"])
     pip = index_of(steps, r'pip install --no-cache-dir -r "?requirements\.txt"?')
