@@ -982,7 +982,11 @@ class EulerExplorer(_Explorer):
                 value=frame,
                 description="frame",
                 style={"button_width": "70px", "description_width": "50px"},
-                layout=self._w.Layout(width="300px", flex="0 0 300px"),
+                # ipywidgets 8.1 lays the description out as a block above the buttons: a flex
+                # row keeps "frame" beside them
+                layout=self._w.Layout(
+                    width="300px", flex="0 0 300px", display="flex", align_items="center"
+                ),
             )
             self._sequence.add_class("course-sequence")
             self._frame.add_class("course-frame")

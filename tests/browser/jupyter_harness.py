@@ -1074,14 +1074,18 @@ _WATCH_JS = r"""
     const own = Object.prototype.hasOwnProperty.call(ctx, name);
     const original = ctx[name];
     ctx[name] = function (...args) {
-      if (!drawn) drawnAt = inFrame ? frameTime : null;
+      drawnAt = inFrame ? frameTime : null;  // the latest draw is the one the pixels show
       drawn = true;
       return original.apply(this, args);
     };
     wrapped.push(() => { if (own) ctx[name] = original; else delete ctx[name]; });
   }
-  w.restore = () => { while (wrapped.length) wrapped.pop()(); };
-  const start = (e) => { if (w.t0 === null) w.t0 = e.timeStamp; };
+  w.restore = () => { w.done = true; while (wrapped.length) wrapped.pop()(); };
+  const start = (e) => {
+    if (w.t0 === null) w.t0 = e.timeStamp;
+    drawn = false;  // a draw before the key press is not its picture
+    drawnAt = null;
+  };
   document.addEventListener('keydown', start, {capture: true, once: true});
   const differs = () => {
     w.reads++;
@@ -1304,6 +1308,14 @@ def wait_page_quiet(page, quiet: float = 1.0, timeout: float = 15.0) -> dict:
     return out
 
 
+def _stop_watch(page) -> None:
+    """Take the key-press watch's wrappers off the page (after a failed wait)."""
+    try:
+        page.evaluate("() => { const w = window.__courseWatch; if (w && w.restore) w.restore(); }")
+    except Exception:  # noqa: BLE001 - a closed or crashed page has nothing left to restore
+        pass
+
+
 def move_slider(
     page,
     root,
@@ -1331,6 +1343,7 @@ def move_slider(
             "() => window.__courseWatch.done", timeout=timeout * 1000, polling=50
         )
     except Exception as exc:
+        _stop_watch(page)
         if not is_timeout(exc):
             raise
         trouble = kernel_trouble(page)
@@ -1563,8 +1576,11 @@ def explorer_boxes(root) -> dict:
       const readouts = [...r.querySelectorAll('.course-matrix, .course-quaternion, .course-axis,'
           + ' .course-solutions, .course-formula, .course-eigenvalues, .course-rodrigues')];
       const tracks = [...r.querySelectorAll('.course-slider .noUi-target')].map(box);
+      const frame = r.querySelector('.course-frame');
       return {root: {x: o.x, y: o.y}, canvas: box(canvas), readouts: readouts.map(box), tracks,
-              matrix: box(r.querySelector('.course-matrix'))};
+              matrix: box(r.querySelector('.course-matrix')),
+              frameLabel: box(frame && frame.querySelector('.widget-label')),
+              frameButtons: box(frame && frame.querySelector('button'))};
     }""".replace("__CANVAS__", _CANVAS)
     )
 
@@ -1588,6 +1604,14 @@ def assert_not_clipped(page, root, what: str) -> dict:
         ".filter(n => n.scrollWidth > n.clientWidth + 1).map(n => n.className)"
     )
     assert not overflow, f"{what}: readouts cut off (wider than their box): {overflow}"
+    label, button = b["frameLabel"], b["frameButtons"]
+    if label is not None and button is not None:  # the Euler explorer's "frame" toggle
+        dy = (label["y"] + label["h"] / 2) - (button["y"] + button["h"] / 2)
+        gap = button["x"] - label["right"]
+        assert abs(dy) <= 4 and 0 <= gap <= 16, (
+            f"{what}: the 'frame' label is not beside its buttons (label {label}, first button "
+            f"{button}: {dy:+.0f} px apart vertically, {gap:.0f} px horizontally)"
+        )
     return b
 
 

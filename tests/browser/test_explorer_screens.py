@@ -10,6 +10,10 @@ into differences painted on nothing, or a ghost of an old label all fail.
   shown), ``REPEATS`` times each with a fresh kernel, at 1280x800 and 1920x1080: every explorer
   shows a complete picture equal to the kernel's; after key presses it still is; and the
   values the cells set are still the kernel's and the browser's (no rounding echo undid them).
+* At 1280x800, after the last Run All, 01 and 10 get the checks every course notebook gets in
+  ``test_notebooks_in_browser`` (``check_notebook_after_run_all``: no error or widget problem,
+  every explorer painted, nothing clipped at three screen sizes, screenshots), which therefore
+  does not run them a second time.
 * The explorers start exactly where the notebooks say (Example 2: polar 35.2644°, the readout
   with the slide's digits; Example 2's Z-Y-Z angles); every slider track has the same length,
   at most 1.5° per pixel; the layout moves at most 4 px when the gimbal-lock note toggles.
@@ -56,6 +60,7 @@ from jupyter_harness import (
     wait_machine_quiet,
     wait_page_quiet,
 )
+from test_notebooks_in_browser import check_notebook_after_run_all
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
 
@@ -188,7 +193,7 @@ def test_run_all_never_leaves_a_blank_torn_or_stale_explorer(
         # The values the cells set are what the kernel and the browser hold (no echo undid them).
         first = explorers[0]
         root = panel.locator(".course-explorer").nth(first["nth"])
-        time.sleep(1.0)  # room for a late echo from the browser
+        time.sleep(0.5)  # room for a late echo from the browser (a round trip takes ~10 ms)
         held = _kernel_values(page, path, first["model_id"])
         n = len(held)
         shown = explorer_state(root, n)["values"]
@@ -248,6 +253,10 @@ def test_run_all_never_leaves_a_blank_torn_or_stale_explorer(
         f"main-thread CPU (target 10 ms); load average "
         f"{os.getloadavg()[0]:.1f}; screenshot {shot.name}"
     )
+    if size == (1280, 800):  # what every course notebook is checked for after Run All
+        check_notebook_after_run_all(
+            page, path, state, browser_report, run_s[-1], how="Restart & Run All (with checks)"
+        )
 
 
 def test_explorers_start_exactly_where_the_notebooks_say(lab_page, jupyter_server, browser_report):

@@ -3,17 +3,18 @@
 nbval runs only the kernel. These tests drive headless Chromium on a private JupyterLab server
 (see ``jupyter_harness``) and check the screen:
 
-* the Euler-angle notebook runs to the end with no error output, no "Error displaying widget",
-  and its ipympl figure painted as an image, not shown as ``Canvas(...)`` text;
-* a key press on a slider of the dice explorer changes the figure within 2 s and the matrix
-  readout to what ``course_lib.matrix_from_euler`` gives for the new angle; the median latency
-  from key press to new image over 10 presses is printed in the terminal summary;
-* every notebook in ``notebooks/`` (found by a glob) runs to the end with none of those
-  problems, and every explorer the kernel displays is rendered with its ipympl figure painted; a
-  failure names the notebook and the cell; at 1280x800 and 1366x768 with the file browser open
+* every notebook in ``notebooks/`` (found by a glob) runs to the end with no error output, no
+  "Error displaying widget", no widget or figure shown as text, and every explorer the kernel
+  displays is rendered with its picture painted; a failure names the notebook and the cell (01
+  and 10 get these checks in ``test_explorer_screens``, after its Restart & Run All runs, and
+  are not run a second time here); at 1280x800 and 1366x768 with the file browser open
   no readout is cut off or outside the notebook panel, at 1920x1080 the readouts sit next to
   the picture, and every animation shows its first frame with no click and keeps its controls
   in place (screenshots of every explorer and animation at 1280 and 1920);
+* in the Euler-angle notebook (06), a key press on a slider of the dice explorer changes the
+  figure within 2 s and the matrix readout to what ``course_lib.matrix_from_euler`` gives for
+  the new angle; the median latency from key press to new image over 10 presses is printed in
+  the terminal summary;
 * the same key presses on the first axis-angle explorer of 04 (its angle phi) and the first
   quaternion explorer of 09 (its t) change the figure within 2 s and the readouts to what
   ``course_lib.matrix_from_axis_angle`` and ``course_lib.slerp`` give for the sliders shown; their
@@ -144,8 +145,13 @@ def check_dice_explorer(page, server, path: str, run_timeout: float, report: lis
     """Run ``path``, check the screen, move a slider of its first dice explorer 10 times."""
     t0 = time.monotonic()
     meant_to_raise = run_notebook(page, server, path, run_timeout)
-    ran_s = time.monotonic() - t0
+    drive_dice_explorer(page, path, meant_to_raise, report, tag, time.monotonic() - t0)
 
+
+def drive_dice_explorer(page, path: str, meant_to_raise, report: list, tag: str, ran_s: float):
+    """On a notebook that has run: check the screen, move slider 0 of its first dice explorer
+    ``MOVES`` times; the figure and the matrix readout change each time, and the readouts and
+    the gimbal-lock mark match the library. Reports the median latency."""
     root = first_explorer(page)
     wait_canvas_image(root, timeout=15)
     problems = visible_problems(page, skip_cells=meant_to_raise)
@@ -194,20 +200,6 @@ def check_dice_explorer(page, server, path: str, run_timeout: float, report: lis
 # ----------------------------------------------------------------------------------------------
 # The course notebooks
 # ----------------------------------------------------------------------------------------------
-
-
-def test_euler_notebook_runs_and_its_slider_turns_the_dice(
-    lab_page, jupyter_server, browser_report
-):
-    require_notebook(EULER_NOTEBOOK)
-    check_dice_explorer(
-        lab_page,
-        jupyter_server,
-        EULER_NOTEBOOK,
-        run_timeout=120,
-        report=browser_report,
-        tag="06_euler_angles",
-    )
 
 
 def test_start_here_links_to_notebooks_resolve(lab_page, jupyter_server, browser_report):
@@ -488,30 +480,36 @@ def drive_explorer(page, path: str, how: DrivenExplorer, meant_to_raise, report:
     report.append(f"{tag}: screenshots {before_shot} and {after_shot.name}")
 
 
-COURSE_NOTEBOOKS = sorted(
+#: Run with Restart & Run All and these same checks by test_explorer_screens (its run-all test
+#: at 1280x800), so not a second time here.
+RUN_ALL_ELSEWHERE = {
+    "notebooks/01_rigid_body_and_position.ipynb",
+    "notebooks/10_summary.ipynb",
+}
+ALL_COURSE_NOTEBOOKS = sorted(
     {p.relative_to(REPO_ROOT).as_posix() for p in (REPO_ROOT / "notebooks").glob("*.ipynb")}
     | set(DRIVEN)  # a driven notebook that is gone fails in require_notebook, not silently
+    | {EULER_NOTEBOOK}
 )
+COURSE_NOTEBOOKS = [p for p in ALL_COURSE_NOTEBOOKS if p not in RUN_ALL_ELSEWHERE]
 
 
-@pytest.mark.parametrize("path", COURSE_NOTEBOOKS, ids=lambda path: Path(path).stem)
-def test_notebook_runs_and_its_explorers_work(lab_page, jupyter_server, browser_report, path):
-    """Run All; no error output, no widget error, no widget or figure shown as text; every
-    explorer rendered with its ipympl figure painted. In 04 and 09 the first axis-angle or
-    quaternion explorer is also driven by the keyboard (``DRIVEN``)."""
-    require_notebook(path)
-    lab_page.set_viewport_size({"width": 1280, "height": 800})  # file browser open
-    t0 = time.monotonic()
-    with failures_name(path):
-        state = run_notebook_state(lab_page, jupyter_server, path, run_timeout=120)
-    ran_s = time.monotonic() - t0
+def check_notebook_after_run_all(
+    page, path: str, state: dict, report: list, ran_s: float, how: str = "open + Run All"
+):
+    """What every course notebook must show after Run All at 1280x800 (file browser open): no
+    error output, no widget error, no widget or figure shown as text; every explorer rendered
+    with its picture painted; nothing clipped at 1280x800, 1366x768 and 1920x1080 and the
+    readouts next to the picture at 1920 (screenshots of every explorer and animation); in 04
+    and 09 the first axis-angle or quaternion explorer driven by the keyboard (``DRIVEN``), in
+    06 the first dice explorer (``drive_dice_explorer``)."""
     meant_to_raise = [c["index"] for c in state["cells"] if c["expectsError"]]
-    explorers = check_every_explorer(lab_page, path, state, meant_to_raise)
-    problems = visible_problems(lab_page, skip_cells=meant_to_raise)
+    explorers = check_every_explorer(page, path, state, meant_to_raise)
+    problems = visible_problems(page, skip_cells=meant_to_raise)
     heads = {c["index"]: c["head"] for c in state["cells"]}
     assert not problems, f"{path} after Run All: " + _with_cell_heads(problems, heads)
-    browser_report.append(
-        f"{Path(path).stem}: open + Run All {ran_s:.1f} s, no errors; "
+    report.append(
+        f"{Path(path).stem}: {how} {ran_s:.1f} s, no errors; "
         f"{len(explorers)} explorer(s) painted"
         + (
             ": " + ", ".join(f"{e['kind']} in cell {e['cell']}" for e in explorers)
@@ -520,9 +518,30 @@ def test_notebook_runs_and_its_explorers_work(lab_page, jupyter_server, browser_
         )
     )
     with failures_name(path):
-        check_explorer_screens(lab_page, path)  # 1280x800, 1366x768, 1920x1080; screenshots
+        check_explorer_screens(page, path)  # 1280x800, 1366x768, 1920x1080; screenshots
     if path in DRIVEN:
-        drive_explorer(lab_page, path, DRIVEN[path], meant_to_raise, browser_report)
+        drive_explorer(page, path, DRIVEN[path], meant_to_raise, report)
+    if path == EULER_NOTEBOOK:
+        drive_dice_explorer(page, path, meant_to_raise, report, Path(path).stem, ran_s)
+
+
+@pytest.mark.parametrize("path", COURSE_NOTEBOOKS, ids=lambda path: Path(path).stem)
+def test_notebook_runs_and_its_explorers_work(lab_page, jupyter_server, browser_report, path):
+    """Run All, then :func:`check_notebook_after_run_all`."""
+    require_notebook(path)
+    lab_page.set_viewport_size({"width": 1280, "height": 800})  # file browser open
+    t0 = time.monotonic()
+    with failures_name(path):
+        state = run_notebook_state(lab_page, jupyter_server, path, run_timeout=120)
+    check_notebook_after_run_all(lab_page, path, state, browser_report, ran_s=time.monotonic() - t0)
+
+
+def test_every_course_notebook_is_run_in_the_browser():
+    """The notebooks left out above are the run-all test's, which does the same checks."""
+    from test_explorer_screens import RUN_ALL_NOTEBOOKS
+
+    assert RUN_ALL_ELSEWHERE <= set(RUN_ALL_NOTEBOOKS)
+    assert set(COURSE_NOTEBOOKS) | set(RUN_ALL_NOTEBOOKS) == set(ALL_COURSE_NOTEBOOKS)
 
 
 # ----------------------------------------------------------------------------------------------
