@@ -87,6 +87,7 @@ __all__ = [
     "plot_dice_views",
     "plot_frames",
     "plot_matrix",
+    "merge_coincident_labels",
     "light_axes",
     "plot_successive_frames",
     "plot_rodrigues",
@@ -316,6 +317,36 @@ def _merge_overlapping_labels(ax, frames):
                 break
             r += 0.04
         placed.append(t)
+
+
+def merge_coincident_labels(scene):
+    """After ``scene.update(R)`` (a :class:`DiceScene`): where an axis of {B} lies on an axis
+    of {A} (a quarter turn, the lecture's Example 2), their labels would fall on each other, so
+    {B}'s is written as one, :math:`Z_A = X_B`, at {A}'s (further out) and {A}'s is hidden, as
+    in the static pictures (:func:`plot_frames`); all others as ``update`` left them. The
+    explorers call it after every move.
+
+    >>> scene = DiceScene(R=rot_axis("X", math.pi / 2))  # Y_B on Z_A
+    >>> merge_coincident_labels(scene)
+    >>> scene.body.labels[1].get_text(), scene.fixed.labels[2].get_visible()
+    ('$Z_{A} = Y_{B}$', False)
+    """
+    if scene.fixed is None or not scene.fixed.labels or not scene.body.labels:
+        return
+    texts = scene.__dict__.setdefault("_body_texts", [t.get_text() for t in scene.body.labels])
+    for t in scene.fixed.labels:
+        t.set_visible(True)
+    R = scene.R
+    for j, t in enumerate(scene.body.labels):
+        i = int(np.argmax(R[:, j]))
+        if R[i, j] > 1.0 - 1e-6:  # the same line, the same way (as _merge_overlapping_labels)
+            a = scene.fixed.labels[i]
+            t.set_text(f"{a.get_text()[:-1]} = {texts[j][1:]}")
+            t.set_position_3d(a.get_position_3d())
+            t.set_alpha(a.get_alpha())
+            a.set_visible(False)
+        elif t.get_text() != texts[j]:
+            t.set_text(texts[j])
 
 
 def plot_matrix(R, ax=None, *, highlight=None, title=r"${}^A_B[R]$", fontsize=12):

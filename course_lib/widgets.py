@@ -1078,6 +1078,7 @@ class EulerExplorer(_Explorer):
         self.solutions = np.asarray(sol)
         self.gimbal_lock = lock
         self.scene.update(R)
+        _plot.merge_coincident_labels(self.scene)
         name = "-".join(seq)
         self._set_caption(
             f"{frame}-fixed {name}  ({deg[0]:.0f}°, {deg[1]:.0f}°, {deg[2]:.0f}°)"
@@ -1248,6 +1249,7 @@ class AxisAngleExplorer(_Explorer):
         self.q = Q_POINT.copy()
         self.q_rotated = q_rot
         self.scene.update(R)
+        _plot.merge_coincident_labels(self.scene)
         self.axis_line.update(k)  # hidden by the scene's die, at R
         self.points.update(np.array([Q_POINT, q_rot]), path=arc)
         self._eig_markers.set_data(self.eigenvalues.real, self.eigenvalues.imag)
@@ -1437,6 +1439,7 @@ class QuaternionExplorer(_Explorer):
         R = matrix_from_euler_parameters(q)
         self.matrix = R
         self.scene.update(R)
+        _plot.merge_coincident_labels(self.scene)
         self.axis_line.update(self._turn_axis)  # hidden by the scene's die, at R
         self._markers.set_offsets(np.column_stack([np.full(4, t), q]))
         self._tline.set_xdata([t, t])

@@ -850,3 +850,36 @@ def test_explorers_run_in_a_real_kernel_with_ipympl():
     shown = [o for o in nb.cells[1].outputs + outputs if o.output_type == "execute_result"]
     assert all("application/vnd.jupyter.widget-view+json" in o["data"] for o in shown)
     assert not [o for c in nb.cells for o in c.outputs if o.output_type == "error"]
+
+
+def test_an_axis_of_b_on_an_axis_of_a_gets_one_label():
+    """The lecture's Example 2 (01's explorer: X_B on Z_A) and the gimbal lock of 06 (Z_B on
+    X_A): one label, Z_A = X_B, at {A}'s, in {B}'s colour; moved off the line, both come back.
+    The picture sent is the complete render's."""
+    import io
+
+    from PIL import Image
+
+    ex = W.axis_angle_explorer(render="canvas")
+    polar = math.degrees(math.acos(1 / math.sqrt(3)))
+    for s, v in zip(ex.sliders, (polar, -45.0, 120.0), strict=True):
+        s.value = v
+    body, fixed = ex.scene.body.labels, ex.scene.fixed.labels
+    assert [t.get_text() for t in body] == ["$Z_{A} = X_{B}$", "$Y_{B}$", "$Z_{B}$"]
+    assert [t.get_visible() for t in fixed] == [True, True, False]
+    np.testing.assert_allclose(body[0].get_position_3d(), fixed[2].get_position_3d())
+    assert body[0].get_color() is not fixed[2].get_color()  # {B}'s red, not {A}'s grey
+    sent = np.asarray(Image.open(io.BytesIO(_shown_png(ex))).convert("RGB")).astype(int)
+    buf = io.BytesIO()
+    ex.figure.savefig(buf, format="png", dpi=ex.figure.dpi, facecolor="white")
+    full = np.asarray(Image.open(buf).convert("RGB")).astype(int)
+    assert (np.abs(sent - full).max(axis=2) > 40).sum() <= 10
+    ex.sliders[2].value = 119.0
+    assert [t.get_text() for t in body] == ["$X_{B}$", "$Y_{B}$", "$Z_{B}$"]
+    assert all(t.get_visible() for t in fixed)
+
+    eu = W.euler_explorer(render="none")
+    for s, v in zip(eu.sliders, (30.0, 90.0, 20.0), strict=True):
+        s.value = v
+    assert [t.get_text() for t in eu.scene.body.labels][2] == "$X_{A} = Z_{B}$"
+    assert not eu.scene.fixed.labels[0].get_visible()
