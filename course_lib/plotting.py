@@ -333,7 +333,9 @@ def merge_coincident_labels(scene):
     """
     if scene.fixed is None or not scene.fixed.labels or not scene.body.labels:
         return
-    texts = scene.__dict__.setdefault("_body_texts", [t.get_text() for t in scene.body.labels])
+    texts = getattr(scene, "_body_texts", None)  # {B}'s own labels, kept from the first call
+    if texts is None:
+        texts = scene._body_texts = [t.get_text() for t in scene.body.labels]
     for t in scene.fixed.labels:
         t.set_visible(True)
     R = scene.R
